@@ -156,13 +156,14 @@ fn bad_input_exits_2_naming_option_and_range() {
 }
 
 #[test]
+/// M = 100, L = 5 needs four cycles after FMG at N = 257; one is not enough.
 fn non_convergence_exits_1_with_the_residual() {
     let dir = tempfile::tempdir().unwrap();
     let o = camehl(
         &[
             "steady",
             "--moes-m",
-            "5",
+            "100",
             "--moes-l",
             "5",
             "--nodes",
@@ -193,6 +194,9 @@ fn negative_speed_mirrors_the_film() {
         serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
     };
     let (a, b) = (run("1"), run("-1"));
-    assert!((num(&a, "h_min_m") / num(&b, "h_min_m") - 1.0).abs() < 1e-9);
+    // The mirrored problem takes another sequence of iterates (the relaxation is not
+    // bit-for-bit mirror symmetric), and both stop at a relative residual of 1e-8, which
+    // allows ~1e-4 in the film (measured 6.0e-5 at N = 257; see `multigrid_behaviour.rs`).
+    assert!((num(&a, "h_min_m") / num(&b, "h_min_m") - 1.0).abs() < 2e-4);
     assert!((num(&a, "x_h_min_m") + num(&b, "x_h_min_m")).abs() < 1e-3 * num(&a, "b_hertz_m"));
 }

@@ -188,69 +188,15 @@ impl Newton {
         assert_eq!(n, self.n);
         self.ensure_kernel(lv.dx);
         let dx = lv.dx;
-        let inv2 = 1.0 / (dx * dx);
-        // Node derivatives.
-        for k in 0..n {
-            let pp = lv.p[k] * c.p_h;
-            let drho = rheo.d_rho_dp(pp) * c.p_h;
-            let e = lv.eps[k];
-            let (a, b) = if e > 0.0 {
-                let a = e * (drho / lv.rho[k] - rheo.d_ln_eta_dp(pp) * c.p_h);
-                let b = if lv.h[k] > 0.0 {
-                    3.0 * e / lv.h[k]
-                } else {
-                    0.0
-                };
-                (a, b)
-            } else {
-                (0.0, 0.0)
-            };
-            self.node[k] = [drho, a, b];
-        }
-        // Row coefficients.
-        for i in 1..n - 1 {
-            let mut g = [0.0; 5];
-            let mut loc = [0.0; 5];
-            if !self.cav[i] {
-                let p = &lv.p;
-                let eps = &lv.eps;
-                let ep = 0.5 * (eps[i] + eps[i + 1]);
-                let em = 0.5 * (eps[i] + eps[i - 1]);
-                // Coefficients of ∂ε_{i−1}, ∂ε_i, ∂ε_{i+1} in the Poiseuille derivative.
-                let ce = [
-                    -0.5 * (p[i] - p[i - 1]) * inv2,
-                    0.5 * (p[i + 1] - 2.0 * p[i] + p[i - 1]) * inv2,
-                    0.5 * (p[i + 1] - p[i]) * inv2,
-                ];
-                loc[1] += em * inv2;
-                loc[2] -= (em + ep) * inv2;
-                loc[3] += ep * inv2;
-                for (o, cek) in ce.iter().enumerate() {
-                    let [_, a, b] = self.node[i + o - 1];
-                    loc[o + 1] += cek * a;
-                    g[o + 1] += cek * b;
-                }
-                if c.u != 0.0 {
-                    let (w, dir) = upwind_weights(i, n, c.u, c.wedge);
-                    let coef = -c.u * dir as f64 / dx;
-                    for (k, wk) in w.iter().enumerate() {
-                        if *wk != 0.0 {
-                            let off = -dir * k as isize;
-                            let node = (i as isize + off) as usize;
-                            let slot = (off + 2) as usize;
-                            loc[slot] += coef * wk * self.node[node][0] * lv.h[node];
-                            g[slot] += coef * wk * lv.rho[node];
-                        }
-                    }
-                }
-                if c.squeeze != 0.0 {
-                    loc[2] -= c.squeeze * self.node[i][0] * lv.h[i];
-                    g[2] -= c.squeeze * lv.rho[i];
-                }
-            }
-            self.g[i] = g;
-            self.loc[i] = loc;
-        }
+        linearise(
+            lv,
+            c,
+            rheo,
+            &self.cav,
+            &mut self.node,
+            &mut self.g,
+            &mut self.loc,
+        );
         // Dense part, column by column (column j−1 ↔ P_j; column m−1 ↔ H₀).
         let kern = &self.kernel;
         for j in 1..n - 1 {
@@ -408,6 +354,86 @@ impl Newton {
             }
         }
         report
+    }
+}
+
+/// The linearisation shared by Newton and the line relaxation: per node `node[k] = (dρ̄/dP,
+/// a_k, b_k)` and per interior row `i` the local coefficients `loc[i][o + 2] = ∂L_i/∂P_{i+o}|_H`
+/// and the film coefficients `g[i][o + 2] = ∂L_i/∂H_{i+o}`, `o = −2 … 2` (module docs), so that
+/// `∂L_i/∂P_j = loc_{i,j−i} − (1/π) Σ_o g_{i,o} K_{|i+o−j|}`. Rows marked in `cav` are zero.
+pub(crate) fn linearise(
+    lv: &Level,
+    c: &Coefficients,
+    rheo: &Rheology,
+    cav: &[bool],
+    node: &mut [[f64; 3]],
+    g_out: &mut [[f64; 5]],
+    loc_out: &mut [[f64; 5]],
+) {
+    let n = lv.n;
+    let dx = lv.dx;
+    let inv2 = 1.0 / (dx * dx);
+    // Node derivatives.
+    for (k, nd) in node.iter_mut().enumerate().take(n) {
+        let pp = lv.p[k] * c.p_h;
+        let drho = rheo.d_rho_dp(pp) * c.p_h;
+        let e = lv.eps[k];
+        let (a, b) = if e > 0.0 {
+            let a = e * (drho / lv.rho[k] - rheo.d_ln_eta_dp(pp) * c.p_h);
+            let b = if lv.h[k] > 0.0 {
+                3.0 * e / lv.h[k]
+            } else {
+                0.0
+            };
+            (a, b)
+        } else {
+            (0.0, 0.0)
+        };
+        *nd = [drho, a, b];
+    }
+    // Row coefficients.
+    for i in 1..n - 1 {
+        let mut g = [0.0; 5];
+        let mut loc = [0.0; 5];
+        if !cav[i] {
+            let p = &lv.p;
+            let eps = &lv.eps;
+            let ep = 0.5 * (eps[i] + eps[i + 1]);
+            let em = 0.5 * (eps[i] + eps[i - 1]);
+            // Coefficients of ∂ε_{i−1}, ∂ε_i, ∂ε_{i+1} in the Poiseuille derivative.
+            let ce = [
+                -0.5 * (p[i] - p[i - 1]) * inv2,
+                0.5 * (p[i + 1] - 2.0 * p[i] + p[i - 1]) * inv2,
+                0.5 * (p[i + 1] - p[i]) * inv2,
+            ];
+            loc[1] += em * inv2;
+            loc[2] -= (em + ep) * inv2;
+            loc[3] += ep * inv2;
+            for (o, cek) in ce.iter().enumerate() {
+                let [_, a, b] = node[i + o - 1];
+                loc[o + 1] += cek * a;
+                g[o + 1] += cek * b;
+            }
+            if c.u != 0.0 {
+                let (w, dir) = upwind_weights(i, n, c.u, c.wedge);
+                let coef = -c.u * dir as f64 / dx;
+                for (k, wk) in w.iter().enumerate() {
+                    if *wk != 0.0 {
+                        let off = -dir * k as isize;
+                        let k_node = (i as isize + off) as usize;
+                        let slot = (off + 2) as usize;
+                        loc[slot] += coef * wk * node[k_node][0] * lv.h[k_node];
+                        g[slot] += coef * wk * lv.rho[k_node];
+                    }
+                }
+            }
+            if c.squeeze != 0.0 {
+                loc[2] -= c.squeeze * node[i][0] * lv.h[i];
+                g[2] -= c.squeeze * lv.rho[i];
+            }
+        }
+        g_out[i] = g;
+        loc_out[i] = loc;
     }
 }
 

@@ -441,8 +441,8 @@ pub fn solve_transient_observed(
             // Warm start: previous pressure remapped to the current grid and scaling.
             let prev = &hist[n_h - 1];
             warm_start_pressure(&x, b, p_h, &prev.x, &prev.p, &mut p_phys);
-            let h0_guess = prev_h0_guess(prev, b, r);
-            hier.set_state(&p_phys, h0_guess, &coeffs, &rheo);
+            let hc_guess = prev_central_film(prev, b, r);
+            hier.set_state_central_film(&p_phys, hc_guess, &coeffs, &rheo);
             hier.iterate(&coeffs, &rheo, &opts.multigrid)
         };
         let info = match outcome {
@@ -578,10 +578,9 @@ fn warm_start_pressure(
     }
 }
 
-/// H₀ for the warm start: keep the previous physical central film.
-fn prev_h0_guess(prev: &History, b: f64, r: f64) -> f64 {
-    // Previous central film h(0) = h₀ + v(0); in the new scaling H(0) = H₀ − D(0). Using the
-    // previous h₀ and letting the solver correct the deflection constant is enough to start.
+/// The warm start's central film `H(0)` in the current scaling: the previous level's physical
+/// central film `h(0) = h₀ + v(0)`.
+fn prev_central_film(prev: &History, b: f64, r: f64) -> f64 {
     let film_scale = b * b / r;
     let s = (0.0 - prev.x[0]) / (prev.x[1] - prev.x[0]);
     let v0 = crate::multigrid::interp_at_index(&prev.v, s);

@@ -19,18 +19,43 @@ use crate::reynolds::Coefficients;
 /// Work arrays of the coarse Newton solver (allocated once, for one grid size).
 pub(crate) struct CoarseNewton {
     newton: Newton,
+    p_entry: Vec<f64>,
+}
+
+/// The larger of the relative residual and the relative load error (non-finite: infinity).
+fn merit(lv: &mut Level, c: &Coefficients) -> f64 {
+    let (r, l) = crate::newton::measure(lv, c);
+    let m = r.max(l.abs());
+    if m.is_finite() { m } else { f64::INFINITY }
 }
 
 impl CoarseNewton {
     pub fn new(n: usize) -> Self {
         Self {
             newton: Newton::new(n),
+            p_entry: Vec::with_capacity(n),
         }
     }
 
     /// Runs up to `max_iter` Newton steps on `lv`, leaving it updated.
+    ///
+    /// If the iteration ends worse than it started (a larger relative residual or load error,
+    /// or a non-finite state: a coarse grid too coarse for the film can make the discrete
+    /// problem ill-posed), the entry state is restored, so the coarse-grid correction is zero
+    /// rather than harmful.
     pub fn solve(&mut self, lv: &mut Level, c: &Coefficients, rheo: &Rheology, max_iter: usize) {
+        self.p_entry.clear();
+        self.p_entry.extend_from_slice(&lv.p);
+        let h0_entry = lv.h0;
+        let before = merit(lv, c);
         self.newton.solve(lv, c, rheo, max_iter, Stop::Step);
+        let after = merit(lv, c);
+        // `after` is never NaN (merit maps it to infinity).
+        if after > before || !lv.h0.is_finite() {
+            lv.p.copy_from_slice(&self.p_entry);
+            lv.h0 = h0_entry;
+            lv.update(c, rheo);
+        }
     }
 
     /// The underlying Newton solver (for the single-level driver).

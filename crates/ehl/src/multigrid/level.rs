@@ -41,6 +41,11 @@ pub(crate) struct Level {
     /// Relaxation kind per node (true: Gauss–Seidel).
     pub line_row: Vec<bool>,
     deflection: FftDeflection,
+    /// `(Δ/Δ_coarsest)²`: the line relaxation's Gauss–Seidel/distributive switch is taken at the
+    /// scale of the coarsest grid so that every level makes the same choice.
+    pub switch_scale: f64,
+    /// Work arrays of the line relaxation.
+    pub line: super::line::LineWork,
 }
 
 impl Level {
@@ -78,6 +83,8 @@ impl Level {
             k,
             kt,
             deflection: FftDeflection::new(n),
+            line: super::line::LineWork::new(n, dx),
+            switch_scale: 1.0,
         }
     }
 

@@ -20,10 +20,11 @@
 
 pub mod coarse;
 pub mod level;
+pub mod line;
 pub mod relax;
 pub mod transfer;
 
-pub use relax::Relaxation;
+pub use relax::{Relaxation, Scheme};
 
 use crate::error::EhlError;
 use crate::lubricant::Rheology;
@@ -64,6 +65,13 @@ pub struct MultigridOptions {
     /// Coarse-grid corrections are not applied within this many coarse nodes of a cavitated
     /// coarse node (0: everywhere the fine fluid is pressurised).
     pub free_boundary_guard: usize,
+    /// Coarse-grid corrections are not applied where the fine pressure's second difference
+    /// exceeds this fraction of its maximum (the outlet spike; 0: never). The guard is off in
+    /// the FMG start and is switched on by the first cycle that does not reduce the residual:
+    /// where the coarse grid cannot place the spike (measured near an entrainment reversal at
+    /// N = 1025) its correction there makes the cycle diverge, but where it can (N = 4097,
+    /// M = 20, L = 10) withholding it slows the cycle from 0.19 to 0.75 per cycle.
+    pub roughness_guard: f64,
 }
 
 impl Default for MultigridOptions {
@@ -79,6 +87,7 @@ impl Default for MultigridOptions {
             relaxation: Relaxation::default(),
             coarse_iterations: 30,
             free_boundary_guard: 1,
+            roughness_guard: 0.03,
         }
     }
 }
@@ -120,6 +129,7 @@ pub fn auto_levels(n: usize, min_coarse: usize) -> usize {
 /// The grid hierarchy with all work arrays.
 pub struct Hierarchy {
     pub(crate) levels: Vec<Level>,
+
     newton: coarse::CoarseNewton,
     xa: f64,
     xb: f64,
@@ -162,9 +172,14 @@ impl Hierarchy {
             let m = (sizes[0] - 1) / 2 + 1;
             sizes.insert(0, m);
         }
-        let levels = sizes.iter().map(|&n| Level::new(n, xa, xb)).collect();
+        let mut levels: Vec<Level> = sizes.iter().map(|&n| Level::new(n, xa, xb)).collect();
+        let dxc = levels[0].dx;
+        for l in &mut levels {
+            l.switch_scale = (l.dx / dxc).powi(2);
+        }
         Ok(Self {
             levels,
+
             newton: coarse::CoarseNewton::new(sizes[0]),
             xa,
             xb,
@@ -233,6 +248,24 @@ impl Hierarchy {
         l.update(c, rheo);
     }
 
+    /// Sets the finest-grid pressure and chooses H₀ so that the central film `H(0)` is
+    /// `h_central` (a warm start that keeps the previous film where the deflection changed).
+    pub(crate) fn set_state_central_film(
+        &mut self,
+        p: &[f64],
+        h_central: f64,
+        c: &Coefficients,
+        rheo: &Rheology,
+    ) {
+        let l = self.levels.last_mut().expect("level");
+        l.p.copy_from_slice(p);
+        l.h0 = 0.0;
+        l.update(c, rheo);
+        let h_at_0 = interp_at(&l.x, &l.h, 0.0);
+        l.h0 = h_central - h_at_0;
+        l.update(c, rheo);
+    }
+
     /// Solves the problem `L(P) = f` with load `target` on the finest grid by FMG (from a
     /// Hertzian start with central film `h_central_guess`) followed by FAS cycles.
     pub fn solve_fmg(
@@ -257,6 +290,10 @@ impl Hierarchy {
         }
         self.start(c, rheo, target, h_central_guess);
         self.coarse_solve(0, c, rheo, opts);
+        let fmg_opts = MultigridOptions {
+            roughness_guard: 0.0,
+            ..*opts
+        };
         for k in 1..nl {
             let (lo, hi) = self.levels.split_at_mut(k);
             let (coarse, fine) = (&lo[k - 1], &mut hi[0]);
@@ -269,7 +306,7 @@ impl Hierarchy {
             fine.hcorr.fill(0.0);
             fine.update(c, rheo);
             for _ in 0..opts.fmg_cycles {
-                self.cycle(k, c, rheo, opts);
+                self.cycle(k, c, rheo, &fmg_opts);
             }
         }
         self.iterate(c, rheo, opts)
@@ -364,12 +401,22 @@ impl Hierarchy {
         let mut res = res0;
         let mut load_err = load0;
         let first = res0.max(1e-300);
+        // The roughness guard starts off and is switched on for the rest of the solve by the
+        // first cycle that does not reduce the residual (see `MultigridOptions`).
+        let mut run_opts = *opts;
+        run_opts.roughness_guard = 0.0;
         for cycle in 0..opts.max_cycles {
             if res < opts.tolerance && load_err.abs() < opts.tolerance {
                 break;
             }
-            self.cycle(nl - 1, c, rheo, opts);
+            let prev = res.max(load_err.abs());
+            self.cycle(nl - 1, c, rheo, &run_opts);
             (res, load_err) = self.measure(c);
+            let now = res.max(load_err.abs());
+            if now >= prev {
+                run_opts.roughness_guard = opts.roughness_guard;
+            }
+
             info.cycles = cycle + 1;
             info.residual_history.push(res);
             if !res.is_finite() || !self.h0().is_finite() {
@@ -406,12 +453,11 @@ impl Hierarchy {
     }
 
     /// Relative residual and relative load error on the finest grid.
+    /// The residual includes the complementarity violation (a node held at `P = 0` whose
+    /// equation asks for pressure), as Newton's test does, so both stop on the same
+    /// complementarity problem.
     fn measure(&mut self, c: &Coefficients) -> (f64, f64) {
-        let l = self.levels.last_mut().expect("level");
-        let (r, s) = l.residual(c, true);
-        let rel = if s > 0.0 { r / s } else { r };
-        let g = l.load_target;
-        (rel, (g - l.load()) / g)
+        crate::newton::measure(self.levels.last_mut().expect("level"), c)
     }
 
     /// One FAS cycle with level `k` as the finest.
@@ -472,6 +518,24 @@ impl Hierarchy {
                     let hi = (i + guard).min(n - 1);
                     if (lo..=hi).any(|j| coarse.p_old[j] <= 0.0 && j != 0 && j != n - 1) {
                         coarse.r[i] = 0.0;
+                    }
+                }
+            }
+            if opts.roughness_guard > 0.0 {
+                // No correction where the fine pressure is not smooth at the coarse scale
+                // (`|P_{i+1} − 2P_i + P_{i−1}| > τ max P`: the outlet spike). The coarse grid
+                // cannot place the spike, and its correction there made the two-grid cycle
+                // diverge near an entrainment reversal (measured at N = 1025); the line
+                // relaxation resolves the spike on its own.
+                let pmax = fine.p.iter().fold(0.0f64, |m, v| m.max(*v));
+                let tau = opts.roughness_guard * pmax;
+                let nc = coarse.n;
+                for i in 1..fine.n - 1 {
+                    if (fine.p[i + 1] - 2.0 * fine.p[i] + fine.p[i - 1]).abs() > tau {
+                        let ic = i / 2;
+                        for j in ic.saturating_sub(1)..=(ic + 2).min(nc - 1) {
+                            coarse.r[j] = 0.0;
+                        }
                     }
                 }
             }

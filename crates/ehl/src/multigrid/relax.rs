@@ -24,9 +24,21 @@ use crate::lubricant::Rheology;
 use crate::reynolds::{self, Coefficients, upwind_weights};
 use std::f64::consts::PI;
 
+/// Point-by-point or simultaneous relaxation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Scheme {
+    /// Point Gauss–Seidel / Jacobi distributive (this module).
+    Point,
+    /// Simultaneous relaxation of the whole line by one banded solve ([`super::line`]).
+    #[default]
+    Line,
+}
+
 /// Relaxation parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Relaxation {
+    /// Point or line relaxation.
+    pub scheme: Scheme,
     /// Gauss–Seidel factor ω_gs.
     pub omega_gs: f64,
     /// Jacobi distributive factor ω_ja.
@@ -36,10 +48,27 @@ pub struct Relaxation {
 }
 
 impl Default for Relaxation {
+    /// Line relaxation with `ω_gs = ω_ja = 1` and `κ = 2` (the banded solve is a Newton-like
+    /// step, so no damping is needed; measured over the M–L map, see `BENCHMARKS.md`).
     fn default() -> Self {
         Self {
+            scheme: Scheme::Line,
             omega_gs: 1.0,
-            omega_ja: 0.6,
+            omega_ja: 1.0,
+            switch: 2.0,
+        }
+    }
+}
+
+impl Relaxation {
+    /// Point relaxation with the factors it needs: `ω_ja = 0.3` (at 0.6, the value of the
+    /// literature, the sweep amplifies an error near the outlet spike at M = 20, L = 10;
+    /// measured from the Newton solution at N = 257).
+    pub fn point() -> Self {
+        Self {
+            scheme: Scheme::Point,
+            omega_gs: 1.0,
+            omega_ja: 0.3,
             switch: 2.0,
         }
     }
@@ -76,6 +105,10 @@ pub(crate) fn limited(p: f64, delta: f64) -> f64 {
 
 /// One relaxation sweep on a level, followed by the film update.
 pub(crate) fn sweep(lv: &mut Level, c: &Coefficients, rheo: &Rheology, rx: &Relaxation) {
+    if rx.scheme == Scheme::Line {
+        super::line::sweep(lv, c, rheo, rx.omega_gs, rx.omega_ja, rx.switch);
+        return;
+    }
     let n = lv.n;
     let dx2 = lv.dx * lv.dx;
     let k = lv.k;
