@@ -107,8 +107,8 @@ pub enum SchemeName {
 #[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum MethodName {
-    #[default]
     Newton,
+    #[default]
     Multigrid,
 }
 
@@ -126,9 +126,9 @@ pub struct RawNumerics {
     pub domain_max_half_widths: Option<f64>,
     /// `"bdf2"` (default) | `"bdf1"` (the paper's backward Euler).
     pub scheme: Option<SchemeName>,
-    /// `"newton"` (default) | `"multigrid"`.
+    /// `"multigrid"` (default; Newton on a level it does not converge) | `"newton"`.
     pub method: Option<MethodName>,
-    /// Solver cycles (Newton: passes) per angle (default 20).
+    /// Solver cycles (Newton: passes) per angle (default 30).
     pub max_cycles: Option<usize>,
     /// Relative residual and load tolerance (default: the EHL library's).
     pub tolerance: Option<f64>,

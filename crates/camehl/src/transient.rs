@@ -62,9 +62,14 @@ pub struct Args {
     /// Time discretisation.
     #[arg(long, value_enum, default_value_t = SchemeArg::Bdf2)]
     scheme: SchemeArg,
-    /// Solver of each time level.
-    #[arg(long, value_enum, default_value_t = MethodArg::Newton)]
+    /// Solver of each time level: FAS multigrid (falling back to Newton on a level it does
+    /// not converge, for --nodes <= 2049) or Newton on every level (exact, O(N³)).
+    #[arg(long, value_enum, default_value_t = MethodArg::Multigrid)]
     method: MethodArg,
+    /// Do not fall back to Newton when the multigrid does not converge on a level (the run
+    /// then stops there).
+    #[arg(long)]
+    no_fallback: bool,
     /// Start from rest with this film constant h₀ (m) instead of the steady solution of the
     /// first row (needed when the first row has u_e = 0).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
@@ -241,6 +246,7 @@ fn options(
             Some(h0) => Start::FilmConstant(h0),
             None => Start::Steady,
         },
+        fallback: !args.no_fallback,
         profiles_at: args.profiles_at.clone(),
         keep_all_profiles: args.profiles.is_some() && args.profiles_at.is_empty(),
         ..TransientOptions::default()
@@ -445,6 +451,8 @@ struct Summary {
     p_max: Option<Extreme>,
     /// Levels that did not converge (by the library's report).
     not_converged: Vec<usize>,
+    /// Levels the multigrid did not converge that Newton then solved.
+    fallback_levels: Vec<usize>,
     /// The step that failed, if any.
     failure: Option<Failure>,
 }
@@ -517,6 +525,13 @@ fn summarize(levels: &[TimeLevel], run: &TransientRun, failure: Option<&EhlError
             .iter()
             .enumerate()
             .filter(|(_, s)| !s.converged)
+            .map(|(k, _)| k)
+            .collect(),
+        fallback_levels: run
+            .steps
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.fallback)
             .map(|(k, _)| k)
             .collect(),
         failure,

@@ -346,17 +346,14 @@ fn bad_flags_are_exit_status_2() {
 
 #[test]
 fn a_failed_step_keeps_the_levels_before_it() {
-    // The FAS multigrid per level (`--method multigrid`) does not converge on this history
-    // (a 100x load and 1000x speed jump at row 3, on top of a case outside the multigrid's
-    // working range): the run must stop at the failing level with its time, row and residual,
-    // and keep the levels before it in complete files.
+    // The FAS multigrid per level, without its Newton fallback, does not converge on this
+    // history (a 1000x load and 1e5x speed jump at row 3): the run must stop at the failing
+    // level with its time, row and residual, and keep the levels before it in complete files.
     let dir = tempfile::tempdir().unwrap();
     let hist = write(
         dir.path(),
         "jump.csv",
-        &format!(
-            "{HEADER}\n0,1e5,0.02,1\n1e-4,1e5,0.02,1\n2e-4,1e7,0.002,0.001\n3e-4,1e5,0.02,1\n"
-        ),
+        &format!("{HEADER}\n0,1e5,0.02,1\n1e-4,1e5,0.02,1\n2e-4,1e8,0.002,1e-5\n3e-4,1e5,0.02,1\n"),
     );
     let out = dir.path().join("out.csv");
     let o = camehl(&[
@@ -367,6 +364,7 @@ fn a_failed_step_keeps_the_levels_before_it() {
         "129",
         "--method",
         "multigrid",
+        "--no-fallback",
         "--out",
         out.to_str().unwrap(),
         "--json",
@@ -390,4 +388,29 @@ fn a_failed_step_keeps_the_levels_before_it() {
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
     assert_eq!(names.len(), 2, "no temporary file left: {names:?}");
+}
+
+#[test]
+fn newton_solves_the_level_the_multigrid_cannot() {
+    // The same jump as above with the default fallback: levels 2 and 3 (the jump and the jump
+    // back) are solved by Newton, reported in `fallback_levels`, and the run completes.
+    let dir = tempfile::tempdir().unwrap();
+    let hist = write(
+        dir.path(),
+        "jump.csv",
+        &format!("{HEADER}\n0,1e5,0.02,1\n1e-4,1e5,0.02,1\n2e-4,1e8,0.002,1e-5\n3e-4,1e5,0.02,1\n"),
+    );
+    let o = camehl(&[
+        "transient",
+        "--history",
+        hist.to_str().unwrap(),
+        "--nodes",
+        "129",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(json["completed"], true);
+    assert_eq!(json["fallback_levels"], serde_json::json!([2, 3]));
+    assert_eq!(json["not_converged"], serde_json::json!([]));
 }

@@ -91,7 +91,9 @@ pub struct CycleOptions {
 pub const DEFAULT_STEP_DEG: f64 = 0.25;
 /// Default grid nodes: 129 → 257 → 513 changes the minimum film by < 0.2 %.
 pub const DEFAULT_NODES: usize = 129;
-/// Default solver passes per angle: the EHL library's 4 leave some angles unconverged.
+/// Least solver cycles (Newton: passes) allowed per angle: with Newton per level, 4 passes
+/// left some angles of the paper's cycle unconverged. (The library's multigrid default, 30
+/// cycles, is above it.)
 pub const DEFAULT_MAX_CYCLES: usize = 20;
 
 impl Default for CycleOptions {
@@ -204,7 +206,7 @@ pub struct CycleStats {
     pub transient_max_residual: f64,
     /// Largest relative load error of a transient level.
     pub transient_max_load_error: f64,
-    /// Solver cycles (Newton passes) summed over the transient levels.
+    /// Solver cycles (multigrid cycles, or Newton passes) summed over the transient levels.
     pub transient_cycles: usize,
     /// Reference speed of the transient scaling (m/s).
     pub u_ref: f64,

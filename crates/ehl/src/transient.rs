@@ -75,9 +75,10 @@ pub enum Scheme {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum StepMethod {
     /// Projected Newton on the level's grid (exact, O(N³); robust).
-    #[default]
     Newton,
-    /// FAS multigrid cycles.
+    /// FAS multigrid cycles warm-started from the previous level (default), with Newton as
+    /// the fallback of a level that does not converge ([`TransientOptions::fallback`]).
+    #[default]
     Multigrid,
 }
 
@@ -109,6 +110,9 @@ pub struct TransientOptions {
     pub elasticity: Elasticity,
     /// Per-level solver.
     pub method: StepMethod,
+    /// Whether a level the multigrid does not converge is solved again by Newton on the same
+    /// grid (for `nodes ≤ steady::NEWTON_FALLBACK_MAX_NODES`; reported per level).
+    pub fallback: bool,
     /// Multigrid options (tolerance, cycles, Newton iterations).
     pub multigrid: MultigridOptions,
     /// Start-up.
@@ -138,10 +142,11 @@ impl Default for TransientOptions {
             scheme: Scheme::Bdf2,
             wedge: WedgeOrder::Second,
             elasticity: Elasticity::Elastic,
-            method: StepMethod::Newton,
+            method: StepMethod::Multigrid,
+            fallback: true,
             multigrid: MultigridOptions {
                 coarse_iterations: 40,
-                max_cycles: 4,
+                max_cycles: 30,
                 ..MultigridOptions::default()
             },
             start: Start::Steady,
@@ -174,6 +179,8 @@ pub struct StepResult {
     pub cycles: usize,
     /// Whether the level converged.
     pub converged: bool,
+    /// Whether the multigrid failed on this level and Newton solved it.
+    pub fallback: bool,
     /// Hertzian half-width of the level (m).
     pub b: f64,
     /// Hertzian pressure of the level (Pa).
@@ -347,6 +354,14 @@ pub fn solve_transient_observed(
         levels_mg,
     )
     .map_err(|e| (empty(u_ref), e))?;
+    // Single-level hierarchy for the Newton fallback, made when first needed.
+    let mut newton: Option<Hierarchy> = None;
+    let can_fall_back =
+        opts.fallback && hier.depth() > 1 && opts.nodes <= crate::steady::NEWTON_FALLBACK_MAX_NODES;
+    let newton_opts = MultigridOptions {
+        max_cycles: 4,
+        ..opts.multigrid
+    };
     let mut hist: Vec<History> = Vec::new(); // most recent last (at most 2 kept)
     let mut p_phys = vec![0.0; opts.nodes];
     let mut rhs = vec![0.0; opts.nodes];
@@ -363,6 +378,7 @@ pub fn solve_transient_observed(
         if scale != current_scale {
             hier = Hierarchy::new(opts.nodes, xa * scale, xb * scale, levels_mg)
                 .map_err(|e| (run.clone(), e))?;
+            newton = None;
             current_scale = scale;
         }
         let film_scale = b * b / r;
@@ -394,7 +410,22 @@ pub fn solve_transient_observed(
                         );
                         let mut mg = opts.multigrid;
                         mg.max_cycles = mg.max_cycles.max(6);
-                        hier.solve_fmg(&coeffs, &rheo, std::f64::consts::FRAC_PI_2, guess, &mg)
+                        let target = std::f64::consts::FRAC_PI_2;
+                        match hier.solve_fmg(&coeffs, &rheo, target, guess, &mg) {
+                            Err(_) if can_fall_back => {
+                                newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
+                                    nh.solve_newton(
+                                        &coeffs,
+                                        &rheo,
+                                        target,
+                                        guess,
+                                        crate::steady::NEWTON_MAX_ITERATIONS,
+                                        &mg,
+                                    )
+                                })
+                            }
+                            other => other,
+                        }
                     }
                 }
                 Start::FilmConstant(h0) => {
@@ -443,7 +474,16 @@ pub fn solve_transient_observed(
             warm_start_pressure(&x, b, p_h, &prev.x, &prev.p, &mut p_phys);
             let hc_guess = prev_central_film(prev, b, r);
             hier.set_state_central_film(&p_phys, hc_guess, &coeffs, &rheo);
-            hier.iterate(&coeffs, &rheo, &opts.multigrid)
+            match hier.iterate(&coeffs, &rheo, &opts.multigrid) {
+                Err(_) if can_fall_back => {
+                    newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
+                        nh.rhs_mut().copy_from_slice(&rhs);
+                        nh.set_state_central_film(&p_phys, hc_guess, &coeffs, &rheo);
+                        nh.iterate(&coeffs, &rheo, &newton_opts)
+                    })
+                }
+                other => other,
+            }
         };
         let info = match outcome {
             Ok(i) => i,
@@ -517,6 +557,28 @@ pub fn solve_transient_observed(
     Ok(run)
 }
 
+/// Solves a level again by Newton on a single grid with the same domain (made on first use)
+/// after the multigrid failed: `solve` sets up and solves the problem on that grid, whose
+/// solution then replaces the multigrid's state. If Newton fails too, its error is returned.
+fn newton_fallback(
+    newton: &mut Option<Hierarchy>,
+    hier: &mut Hierarchy,
+    coeffs: &Coefficients,
+    rheo: &crate::lubricant::Rheology,
+    solve: impl FnOnce(&mut Hierarchy) -> Result<crate::multigrid::SolveInfo, EhlError>,
+) -> Result<crate::multigrid::SolveInfo, EhlError> {
+    if newton.is_none() {
+        let (xa, xb) = hier.domain();
+        *newton = Some(Hierarchy::new(hier.nodes(), xa, xb, Some(1))?);
+    }
+    let nh = newton.as_mut().expect("made above");
+    let mut info = solve(nh)?;
+    hier.set_state(nh.p(), nh.h0(), coeffs, rheo);
+    info.fallback = true;
+    info.levels = 1;
+    Ok(info)
+}
+
 /// The physical result of a solved level (`u` the signed dimensionless speed: its sign names
 /// the outlet side).
 fn step_result(
@@ -540,6 +602,7 @@ fn step_result(
         residual: info.residual,
         cycles: info.cycles,
         converged: info.converged,
+        fallback: info.fallback,
         b,
         p_h,
     }
@@ -605,6 +668,13 @@ pub fn solve_quasi_steady(
         Ok(h) => h,
         Err(e) => return levels.iter().map(|_| Err(e.clone())).collect(),
     };
+    let mut newton: Option<Hierarchy> = None;
+    let can_fall_back =
+        opts.fallback && hier.depth() > 1 && opts.nodes <= crate::steady::NEWTON_FALLBACK_MAX_NODES;
+    let newton_opts = MultigridOptions {
+        max_cycles: 4,
+        ..opts.multigrid
+    };
     let mut out = Vec::with_capacity(levels.len());
     // Last success: physical grid and pressure (reused buffers) and film constant.
     let mut prev_x = vec![0.0; opts.nodes];
@@ -643,14 +713,24 @@ pub fn solve_quasi_steady(
             elastic,
         };
         hier.rhs_mut().fill(0.0);
+        let target = std::f64::consts::FRAC_PI_2;
+        let mut mg = opts.multigrid;
+        mg.max_cycles = mg.max_cycles.max(10);
         let result = match prev_h0 {
             Some(h0) => {
                 x_buf.copy_from_slice(hier.x());
                 warm_start_pressure(&x_buf, b, p_h, &prev_x, &prev_p, &mut p_buf);
                 hier.set_state(&p_buf, h0 / film_scale, &coeffs, &rheo);
-                let mut mg = opts.multigrid;
-                mg.max_cycles = mg.max_cycles.max(10);
-                hier.iterate(&coeffs, &rheo, &mg)
+                match hier.iterate(&coeffs, &rheo, &mg) {
+                    Err(_) if can_fall_back => {
+                        newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
+                            nh.rhs_mut().fill(0.0);
+                            nh.set_state(&p_buf, h0 / film_scale, &coeffs, &rheo);
+                            nh.iterate(&coeffs, &rheo, &newton_opts)
+                        })
+                    }
+                    other => other,
+                }
             }
             None => {
                 let guess = central_film_guess(
@@ -658,9 +738,22 @@ pub fn solve_quasi_steady(
                     contact.moes_l(lubricant.eta0, lubricant.alpha()),
                     elastic,
                 );
-                let mut mg = opts.multigrid;
-                mg.max_cycles = mg.max_cycles.max(10);
-                hier.solve_fmg(&coeffs, &rheo, std::f64::consts::FRAC_PI_2, guess, &mg)
+                match hier.solve_fmg(&coeffs, &rheo, target, guess, &mg) {
+                    Err(_) if can_fall_back => {
+                        newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
+                            nh.rhs_mut().fill(0.0);
+                            nh.solve_newton(
+                                &coeffs,
+                                &rheo,
+                                target,
+                                guess,
+                                crate::steady::NEWTON_MAX_ITERATIONS,
+                                &mg,
+                            )
+                        })
+                    }
+                    other => other,
+                }
             }
         };
         let hmin = hier.h().iter().copied().fold(f64::INFINITY, f64::min);
