@@ -29,10 +29,13 @@
 //!   either side; the upwind direction of the wedge term follows the sign of `u_e` at each level.
 //!
 //! # Solving a level
-//! Each level is solved on one grid hierarchy, warm-started from the previous level's
-//! pressure (remapped) and H₀. [`StepMethod::Newton`] (default) solves the level's discrete
-//! equations exactly by projected Newton (`multigrid::coarse`); [`StepMethod::Multigrid`] uses
-//! FAS cycles.
+//! Each level is solved on one grid hierarchy. The start is the linear extrapolation in time
+//! of the two previous levels' pressure at the current physical nodes (remapped, projected
+//! on `P ≥ 0`), with H₀ chosen so that the central film is the extrapolated central film; the
+//! first step after the start uses the previous level alone. [`StepMethod::Multigrid`]
+//! (default) runs FAS cycles from there; a level it does not converge is solved again by
+//! projected Newton on the same grid ([`TransientOptions::fallback`], reported per level).
+//! [`StepMethod::Newton`] solves every level by Newton (exact, O(N³) per iteration).
 //!
 //! Start-up: from the steady solution at the first level (needs u_e ≠ 0), or from rest with a
 //! given film constant h₀ (undeformed gap, zero pressure) for pure squeeze.
@@ -364,6 +367,7 @@ pub fn solve_transient_observed(
     };
     let mut hist: Vec<History> = Vec::new(); // most recent last (at most 2 kept)
     let mut p_phys = vec![0.0; opts.nodes];
+    let mut p_old_buf = vec![0.0; opts.nodes];
     let mut rhs = vec![0.0; opts.nodes];
     let mut x = vec![0.0; opts.nodes];
 
@@ -472,7 +476,18 @@ pub fn solve_transient_observed(
             // Warm start: previous pressure remapped to the current grid and scaling.
             let prev = &hist[n_h - 1];
             warm_start_pressure(&x, b, p_h, &prev.x, &prev.p, &mut p_phys);
-            let hc_guess = prev_central_film(prev, b, r);
+            let mut hc_guess = prev_central_film(prev, b, r);
+            if n_h >= 2 {
+                // Linear extrapolation in time at the same physical points (the start is then
+                // O(Δt²) from the solution instead of O(Δt)).
+                let older = &hist[n_h - 2];
+                let w = dt / (prev.t - older.t);
+                warm_start_pressure(&x, b, p_h, &older.x, &older.p, &mut p_old_buf);
+                for (p1, p2) in p_phys.iter_mut().zip(&p_old_buf) {
+                    *p1 = ((1.0 + w) * *p1 - w * p2).max(0.0);
+                }
+                hc_guess = (1.0 + w) * hc_guess - w * prev_central_film(older, b, r);
+            }
             hier.set_state_central_film(&p_phys, hc_guess, &coeffs, &rheo);
             match hier.iterate(&coeffs, &rheo, &opts.multigrid) {
                 Err(_) if can_fall_back => {

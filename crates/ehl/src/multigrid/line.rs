@@ -89,41 +89,6 @@ impl LineWork {
     }
 }
 
-/// The linearisation of one sweep, read-only.
-struct Lin<'a> {
-    n: usize,
-    elastic: bool,
-    loc: &'a [[f64; 5]],
-    g: &'a [[f64; 5]],
-    kpi: &'a [f64],
-    held: &'a [bool],
-}
-
-impl Lin<'_> {
-    /// `∂L_i/∂P_j` (zero outside the interior and on held columns).
-    #[inline]
-    fn jac(&self, i: usize, j: isize) -> f64 {
-        if j < 1 || j as usize > self.n - 2 || self.held[j as usize] {
-            return 0.0;
-        }
-        let o = j - i as isize;
-        let mut v = if (-2..=2).contains(&o) {
-            self.loc[i][(o + 2) as usize]
-        } else {
-            0.0
-        };
-        if self.elastic {
-            for (s, gs) in self.g[i].iter().enumerate() {
-                if *gs != 0.0 {
-                    let d = (i as isize + s as isize - 2 - j).unsigned_abs();
-                    v -= gs * self.kpi[d];
-                }
-            }
-        }
-        v
-    }
-}
-
 /// One simultaneous relaxation sweep on `lv`, followed by the film update.
 pub(crate) fn sweep(
     lv: &mut Level,
@@ -309,38 +274,55 @@ fn relax_into(
         }
         work.jd[j] = c.elastic && ap < switch * e.abs();
     }
-    // Assemble the band of J T.
-    let lin = Lin {
-        n,
-        elastic: c.elastic,
-        loc: &work.loc,
-        g: &work.g,
-        kpi: &work.kpi,
-        held: &work.held,
-    };
+    // Assemble the band of J T. Per row, `J(i, i+d)` for `d = −w−1 … w+1` (the distributive
+    // columns need one more on each side) from the local coefficients and the kernel
+    // convolution of the film coefficients, zero on held columns and outside the interior.
     work.band.fill(0.0);
+    let elastic = c.elastic;
     for r in 0..m {
         let i = r + 1;
-        let row = &mut work.band[r * BAND_WIDTH..(r + 1) * BAND_WIDTH];
         work.col_h0[r] = 0.0;
-        if lin.held[i] {
-            row[w] = 1.0;
+        if work.held[i] {
+            work.band[r * BAND_WIDTH + w] = 1.0;
             work.rhs[r] = 0.0;
             continue;
         }
-        work.col_h0[r] = lin.g[i].iter().sum();
+        let g = work.g[i];
+        let loc = work.loc[i];
+        work.col_h0[r] = g.iter().sum();
+        let mut jrow = [0.0; 2 * HALF_BAND + 3];
+        for (k, jv) in jrow.iter_mut().enumerate() {
+            let d = k as isize - (w as isize + 1);
+            let j = i as isize + d;
+            if j < 1 || j as usize > n - 2 || work.held[j as usize] {
+                continue;
+            }
+            let mut v = if (-2..=2).contains(&d) {
+                loc[(d + 2) as usize]
+            } else {
+                0.0
+            };
+            if elastic {
+                for (s, gs) in g.iter().enumerate() {
+                    v -= gs * work.kpi[(s as isize - 2 - d).unsigned_abs()];
+                }
+            }
+            *jv = v;
+        }
         let lo = r.saturating_sub(w);
         let hi = (r + w).min(m - 1);
+        let row = &mut work.band[r * BAND_WIDTH..(r + 1) * BAND_WIDTH];
         for col in lo..=hi {
-            let j = col as isize + 1;
-            let v = if lin.held[j as usize] {
-                0.0
-            } else if work.jd[j as usize] {
-                lin.jac(i, j) - 0.5 * (lin.jac(i, j - 1) + lin.jac(i, j + 1))
+            let j = col + 1;
+            if work.held[j] {
+                continue;
+            }
+            let k = col + w + 1 - r; // index of d = j − i in `jrow`
+            row[col + w - r] = if work.jd[j] {
+                jrow[k] - 0.5 * (jrow[k - 1] + jrow[k + 1])
             } else {
-                lin.jac(i, j)
+                jrow[k]
             };
-            row[col + w - r] = v;
         }
     }
     // A row with no coefficient at all (no flow, no film coupling) is held as well.
@@ -417,18 +399,21 @@ fn relax_into(
     }
 }
 
-/// Solves the banded system in place (solution in `rhs`) by Gaussian elimination with partial
-/// pivoting; false if a pivot vanishes.
+/// Solves the banded system in place (solution in `rhs`, and of the second right-hand side
+/// in `rhs2`) by Gaussian elimination with partial pivoting; false if a pivot vanishes.
+///
+/// Row `r` holds columns `r − w ..= r + 2w` at offsets `0 ..= 3w` (room for the fill-in of
+/// the row exchanges), so column `col` of row `r` is at `col + w − r`.
 fn solve_band(band: &mut [f64], rhs: &mut [f64], rhs2: &mut [f64], m: usize) -> bool {
     let w = HALF_BAND;
-    let idx = |r: usize, col: usize| r * BAND_WIDTH + (col + w - r);
+    const W: usize = BAND_WIDTH;
     for i in 0..m {
-        // Pivot among rows i ..= i + w.
         let last = (i + w).min(m - 1);
+        // Pivot among rows i ..= i + w (column i is at offset w + i − r in row r).
         let mut piv = i;
-        let mut best = band[idx(i, i)].abs();
+        let mut best = band[i * W + w].abs();
         for r in i + 1..=last {
-            let v = band[idx(r, i)].abs();
+            let v = band[r * W + w + i - r].abs();
             if v > best {
                 best = v;
                 piv = r;
@@ -437,39 +422,44 @@ fn solve_band(band: &mut [f64], rhs: &mut [f64], rhs2: &mut [f64], m: usize) -> 
         if best == 0.0 || !best.is_finite() {
             return false;
         }
-        let cmax = (i + 2 * w).min(m - 1);
+        let ncol = (i + 2 * w).min(m - 1) - i + 1; // columns i ..= i + 2w
         if piv != i {
-            // Row r occupies columns r − w ..= r + 2w, so both rows hold i ..= i + 2w.
-            for col in i..=cmax {
-                band.swap(idx(i, col), idx(piv, col));
-            }
+            let (top, bottom) = band.split_at_mut(piv * W);
+            let a = &mut top[i * W + w..i * W + w + ncol];
+            let o = w + i - piv;
+            let b = &mut bottom[o..o + ncol];
+            a.swap_with_slice(b);
             rhs.swap(i, piv);
             rhs2.swap(i, piv);
         }
-        let d = band[idx(i, i)];
+        let (top, bottom) = band.split_at_mut((i + 1) * W);
+        let prow = &top[i * W + w..i * W + w + ncol];
+        let d = prow[0];
+        let (ri, ri2) = (rhs[i], rhs2[i]);
         for r in i + 1..=last {
-            let f = band[idx(r, i)] / d;
+            let o = (r - i - 1) * W + w + i - r;
+            let row = &mut bottom[o..o + ncol];
+            let f = row[0] / d;
             if f != 0.0 {
-                band[idx(r, i)] = 0.0;
-                for col in i + 1..=cmax {
-                    band[idx(r, col)] -= f * band[idx(i, col)];
+                row[0] = 0.0;
+                for (x, y) in row[1..].iter_mut().zip(&prow[1..]) {
+                    *x -= f * y;
                 }
-                rhs[r] -= f * rhs[i];
-                rhs2[r] -= f * rhs2[i];
+                rhs[r] -= f * ri;
+                rhs2[r] -= f * ri2;
             }
         }
     }
     for i in (0..m).rev() {
-        let cmax = (i + 2 * w).min(m - 1);
+        let ncol = (i + 2 * w).min(m - 1) - i + 1;
+        let row = &band[i * W + w..i * W + w + ncol];
         let (mut s, mut s2) = (rhs[i], rhs2[i]);
-        for col in i + 1..=cmax {
-            let a = band[idx(i, col)];
-            s -= a * rhs[col];
-            s2 -= a * rhs2[col];
+        for (k, a) in row.iter().enumerate().skip(1) {
+            s -= a * rhs[i + k];
+            s2 -= a * rhs2[i + k];
         }
-        let d = band[idx(i, i)];
-        rhs[i] = s / d;
-        rhs2[i] = s2 / d;
+        rhs[i] = s / row[0];
+        rhs2[i] = s2 / row[0];
     }
     true
 }
