@@ -11,13 +11,13 @@
 //!   first-kind integral equation of the high-pressure zone becomes banded.
 //!
 //! The system `(J T)_band δ = r`, `r = f − L(P)`, keeps the exact entries of `J T` within
-//! `w` = [`HALF_BAND`] of the diagonal and drops the rest. `J = ∂L/∂P` is the analytic
-//! Jacobian of [`crate::newton::linearise`] (Poiseuille, including `∂ε/∂P` through η̄, ρ̄ and H;
+//! `w` = `HALF_BAND` (3) of the diagonal and drops the rest. `J = ∂L/∂P` is the analytic
+//! Jacobian of `crate::newton::linearise` (Poiseuille, including `∂ε/∂P` through η̄, ρ̄ and H;
 //! wedge and squeeze through ρ̄ and H; `∂H_m/∂P_j = −K_{m−j}/π`). A node is held (`δ_j = 0`,
 //! `ΔP_j = 0`) where it is cavitated and its equation does not ask for pressure (`P_j = 0`,
 //! `r_j ≥ 0`), the active set of [`crate::newton`]. The update is
 //! `P ← max(P + T(ω ∘ δ), 0)` with `ω_gs` on Gauss–Seidel columns and `ω_ja` on distributive
-//! ones (and the pressure-increase limit of [`super::relax::limited`]).
+//! ones (and the pressure-increase limit of `relax::limited`).
 //!
 //! The banded system is solved by Gaussian elimination with partial pivoting in
 //! `O(N w²)`; with one FFT for the film update a sweep costs O(N log N) and allocates nothing.

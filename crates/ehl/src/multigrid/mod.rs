@@ -3,15 +3,18 @@
 //! The hierarchy has grids of `n_k = 2^k (n_0 − 1) + 1` nodes on the same domain, the finest
 //! last. One FAS cycle on level k (Brandt 1977; Venner & Lubrecht 2000, ch. 3 and 8):
 //!
-//! 1. ν₁ relaxation sweeps ([`relax`]), then the residual `r^h = f^h − L^h(P^h)` (zero where
-//!    the fluid is cavitated, `P = 0`);
-//! 2. coarse solution by injection `P^H = Î P^h`, coarse right-hand side
-//!    `f^H = L^H(P^H) + I_h^H r^h` (full weighting), and the FAS-corrected load target
+//! 1. ν₁ relaxation sweeps (default: the simultaneous line relaxation of [`line`], which also
+//!    updates H₀ from the load balance; the point relaxation of [`relax`] is kept as an
+//!    option), then the residual `r^h = f^h − L^h(P^h)` (zero where the fluid is cavitated);
+//! 2. coarse solution by restriction `P^H = Î P^h` ([`transfer`]), coarse right-hand side
+//!    `f^H = L^H(P^H) + I_h^H r^h` (full weighting), the coarse film corrected so that it
+//!    starts equal to the fine film, and the FAS-corrected load target
 //!    `g^H = Δ_H Σ P^H + (g^h − Δ_h Σ P^h)`;
-//! 3. γ cycles on the coarse level (γ = 1: V-cycle, γ = 2: W-cycle); on the coarsest level
-//!    relaxation alternates with updates of the film constant `H₀` so that the load balance
-//!    holds ([`Hierarchy::coarse_solve`]);
-//! 4. correction `P^h ← max(P^h + I_H^h(P^H − Î P^h), 0)` (linear interpolation), `H₀^h ← H₀^H`;
+//! 3. γ cycles on the coarse level (γ = 1: V-cycle, γ = 2: W-cycle); the coarsest level is
+//!    solved exactly by Newton ([`coarse`]);
+//! 4. correction `P^h ← max(P^h + I_H^h(P^H − Î P^h), 0)` (linear interpolation) where the fine
+//!    fluid is pressurised, except next to the free boundary and (once a cycle has failed to
+//!    reduce the residual) at the outlet spike, see [`MultigridOptions`]; `H₀^h ← H₀^H`;
 //! 5. ν₂ relaxation sweeps.
 //!
 //! Full multigrid (FMG) starts on the coarsest grid, interpolates the converged solution to
