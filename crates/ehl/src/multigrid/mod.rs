@@ -3,7 +3,7 @@
 //! The hierarchy has grids of `n_k = 2^k (n_0 − 1) + 1` nodes on the same domain, the finest
 //! last. One FAS cycle on level k (Brandt 1977; Venner & Lubrecht 2000, ch. 3 and 8):
 //!
-//! 1. ν₁ relaxation sweeps (default: the simultaneous line relaxation of [`line`], which also
+//! 1. ν₁ relaxation sweeps (default: the simultaneous line relaxation of [`mod@line`], which also
 //!    updates H₀ from the load balance; the point relaxation of [`relax`] is kept as an
 //!    option), then the residual `r^h = f^h − L^h(P^h)` (zero where the fluid is cavitated);
 //! 2. coarse solution by restriction `P^H = Î P^h` ([`transfer`]), coarse right-hand side
