@@ -1,12 +1,10 @@
 //! Steady solve (`ehl::solve_steady`, default options: FAS multigrid with the Newton
-//! fallback) at the textbook case M = 20, L = 10, the cam-regime case M = 1, L = 15 and the
-//! moderate case M = 5, L = 5 where the multigrid converges by itself.
+//! fallback) at the textbook case M = 20, L = 10 (the N = 257 … 16385), the
+//! cam-regime case M = 1, L = 15 and the moderate case M = 5, L = 5.
 //!
 //! `cargo bench -p ehl --bench steady`. Before timing, each case is solved once and the
 //! method that produced the solution is printed (`multigrid`, or `newton` after a
-//! fallback). Sizes are limited to what finishes in seconds: the Newton fallback is dense,
-//! O(N³), about 16 s at N = 1025, so N ≥ 1025 is not benchmarked for the cases that need it
-//! (see BENCHMARKS.md), and the multigrid diverges or stalls at N ≥ 1025 today.
+//! fallback), with its levels and cycles.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ehl::contact::paper_e_prime;
@@ -32,9 +30,9 @@ fn case(m: f64, l: f64) -> (LineContact, Lubricant) {
 fn steady(c: &mut Criterion) {
     let mut g = c.benchmark_group("steady");
     let cases: [(&str, f64, f64, &[usize]); 3] = [
-        ("M20_L10", 20.0, 10.0, &[257, 513]),
-        ("M1_L15", 1.0, 15.0, &[257, 513]),
-        ("M5_L5", 5.0, 5.0, &[129, 257, 513, 1025, 4097]),
+        ("M20_L10", 20.0, 10.0, &[257, 1025, 4097, 16385]),
+        ("M1_L15", 1.0, 15.0, &[257, 1025, 4097]),
+        ("M5_L5", 5.0, 5.0, &[257, 1025, 4097]),
     ];
     for (name, m, l, sizes) in cases {
         let (contact, lub) = case(m, l);

@@ -1,5 +1,6 @@
-//! Transient solver cost: one time step (warm start) and a long history through an
-//! entrainment reversal. Run: `cargo bench -p ehl --bench transient`.
+//! Transient solver cost (default options: multigrid per level, Newton fallback): one time
+//! step (warm start) at N = 257 … 1025, and a 2000-step history through an entrainment
+//! reversal at N = 257 and 1025. Run: `cargo bench -p ehl --bench transient`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ehl::{Lubricant, TimeLevel, TransientOptions, contact, solve_transient};
@@ -45,15 +46,22 @@ fn bench(c: &mut Criterion) {
             b.iter(|| black_box(solve_transient(&ten, ep, &lub, &opts).is_ok()))
         });
     }
-    let opts = TransientOptions {
-        nodes: 257,
-        ..Default::default()
-    };
     let rev = levels(2000, 2e-3, true);
-    g.sample_size(10);
-    g.bench_function("reversal_2000_steps_n257", |b| {
-        b.iter(|| black_box(solve_transient(&rev, ep, &lub, &opts).is_ok()))
-    });
+    for &n in &[257usize, 1025] {
+        let opts = TransientOptions {
+            nodes: n,
+            ..Default::default()
+        };
+        let run = solve_transient(&rev, ep, &lub, &opts).expect("the reversal history solves");
+        let cycles: usize = run.steps.iter().map(|s| s.cycles).sum();
+        let fallbacks = run.steps.iter().filter(|s| s.fallback).count();
+        eprintln!(
+            "reversal_2000_steps_n{n}: {cycles} cycles in all, {fallbacks} levels by the Newton fallback"
+        );
+        g.bench_function(format!("reversal_2000_steps_n{n}"), |b| {
+            b.iter(|| black_box(solve_transient(&rev, ep, &lub, &opts).is_ok()))
+        });
+    }
     g.finish();
 }
 

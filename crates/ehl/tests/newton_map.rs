@@ -109,3 +109,40 @@ fn convergence_map() {
         }
     }
 }
+
+/// The multigrid alone (default options, no fallback) over a wider map, M = 0.5 … 1000 and
+/// L = 0 … 25: each cell shows the cycles after FMG, or `—` where it does not converge.
+/// `cargo test -p ehl --test newton_map multigrid_map -- --ignored --nocapture`.
+#[test]
+#[ignore = "measurement for BENCHMARKS.md"]
+fn multigrid_map() {
+    let ms = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
+    let ls: [f64; 7] = [0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0];
+    for n in [257, 1025, 4097] {
+        let mut ok = 0;
+        println!("N = {n}: cycles after FMG (— not converged)");
+        print!("| L \\ M |");
+        for m in ms {
+            print!(" {m} |");
+        }
+        println!();
+        println!("|---|{}", "---|".repeat(ms.len()));
+        for l in ls {
+            print!("| {l} |");
+            for m in ms {
+                // L = 0 (isoviscous) is reached as L → 0: α is what sets L here.
+                let c = LineContact::from_moes(m, l.max(1e-3), 0.02, E_PRIME, ETA0, ALPHA, 1.0)
+                    .unwrap();
+                match solve_steady(&c, &lub(), &opts(n, Method::Multigrid)) {
+                    Ok(s) => {
+                        ok += 1;
+                        print!(" {} |", s.info.cycles);
+                    }
+                    Err(_) => print!(" — |"),
+                }
+            }
+            println!();
+        }
+        println!("converged in {ok} of {} cells\n", ms.len() * ls.len());
+    }
+}
