@@ -116,7 +116,9 @@ fn convergence_map() {
 #[test]
 #[ignore = "measurement for BENCHMARKS.md"]
 fn multigrid_map() {
-    let ms = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
+    let ms = [
+        0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0,
+    ];
     let ls: [f64; 7] = [0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0];
     for n in [257, 1025, 4097] {
         let mut ok = 0;

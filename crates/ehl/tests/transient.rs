@@ -181,6 +181,10 @@ fn regridding_makes_no_spurious_squeeze() {
 }
 
 fn reversal(steps: usize, nodes: usize) -> TransientRun {
+    reversal_with(steps, nodes, StepMethod::Multigrid)
+}
+
+fn reversal_with(steps: usize, nodes: usize, method: StepMethod) -> TransientRun {
     let (lub, ep) = paper_like();
     let (w, r, u0, period) = (2e5, 0.02, 2.0, 2e-3);
     let levels: Vec<TimeLevel> = (0..=steps)
@@ -198,6 +202,7 @@ fn reversal(steps: usize, nodes: usize) -> TransientRun {
     let mut opts = TransientOptions {
         nodes,
         domain: (-4.5, 4.5),
+        method,
         ..Default::default()
     };
     opts.multigrid.max_cycles = 20;
@@ -370,4 +375,31 @@ fn elastic_piezoviscous_pure_squeeze() {
         "minimum off centre: {}",
         last.x_h_min
     );
+}
+
+/// The multigrid per level (default) and Newton per level solve the same discrete equations
+/// at every level of the reversal history: their films agree to what the tolerance 1e-8
+/// allows (measured: max relative difference 3.6e-6 in h_min, 4.0e-6 in h_c over the 101
+/// levels at N = 257; tolerance 1e-4), no level needs the Newton fallback, and the multigrid
+/// takes at most 4 cycles per level after the start (measured: 1–3, 2.0 on average).
+#[test]
+fn multigrid_steps_agree_with_newton_steps() {
+    let mg = reversal_with(100, 257, StepMethod::Multigrid);
+    let nw = reversal_with(100, 257, StepMethod::Newton);
+    assert_eq!(mg.steps.len(), nw.steps.len());
+    let (mut dmin, mut dc) = (0.0f64, 0.0f64);
+    for (a, b) in mg.steps.iter().zip(&nw.steps) {
+        assert!(a.converged && !a.fallback, "level at t = {}", a.t);
+        dmin = dmin.max((a.h_min / b.h_min - 1.0).abs());
+        dc = dc.max((a.h_central / b.h_central - 1.0).abs());
+    }
+    let cycles: Vec<usize> = mg.steps[1..].iter().map(|s| s.cycles).collect();
+    let mean = cycles.iter().sum::<usize>() as f64 / cycles.len() as f64;
+    eprintln!(
+        "max rel. difference: h_min {dmin:.2e}, h_c {dc:.2e}; cycles per level {}..{}, mean {mean:.2}",
+        cycles.iter().min().unwrap(),
+        cycles.iter().max().unwrap()
+    );
+    assert!(dmin < 1e-4 && dc < 1e-4, "{dmin:.2e} {dc:.2e}");
+    assert!(cycles.iter().all(|&c| c <= 4), "{cycles:?}");
 }
