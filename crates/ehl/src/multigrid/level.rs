@@ -41,8 +41,10 @@ pub(crate) struct Level {
     /// Relaxation kind per node (true: Gauss–Seidel).
     pub line_row: Vec<bool>,
     deflection: FftDeflection,
-    /// `(Δ/Δ_coarsest)²`: the line relaxation's Gauss–Seidel/distributive switch is taken at the
-    /// scale of the coarsest grid so that every level makes the same choice.
+    /// `(Δ/Δ_ref)²`, `Δ_ref` the spacing of a 33-node grid on the domain: the line
+    /// relaxation's Gauss–Seidel/distributive switch is taken at that scale, so that every
+    /// level makes the same choice (at its own scale, every column of a fine grid would be
+    /// Gauss–Seidel, and the dropped kernel tail made the sweep diverge at N = 1025).
     pub switch_scale: f64,
     /// Work arrays of the line relaxation.
     pub line: super::line::LineWork,

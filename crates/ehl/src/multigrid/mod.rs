@@ -176,9 +176,11 @@ impl Hierarchy {
             sizes.insert(0, m);
         }
         let mut levels: Vec<Level> = sizes.iter().map(|&n| Level::new(n, xa, xb)).collect();
-        let dxc = levels[0].dx;
+        // The switch is taken at the scale of a 33-node grid on the domain, whatever the
+        // hierarchy's depth (`Level::switch_scale`).
+        let dx_ref = (xb - xa) / 32.0;
         for l in &mut levels {
-            l.switch_scale = (l.dx / dxc).powi(2);
+            l.switch_scale = (l.dx / dx_ref).powi(2);
         }
         Ok(Self {
             levels,
