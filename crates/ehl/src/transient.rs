@@ -127,6 +127,19 @@ pub struct TransientOptions {
 }
 
 impl TransientOptions {
+    /// Whether a failed multigrid level may be solved again by Newton on `hier`'s grid, and
+    /// the options of that Newton solve (at most 4 passes).
+    fn fallback_plan(&self, hier: &Hierarchy) -> (bool, MultigridOptions) {
+        let can = self.fallback
+            && hier.depth() > 1
+            && self.nodes <= crate::steady::NEWTON_FALLBACK_MAX_NODES;
+        let newton = MultigridOptions {
+            max_cycles: 4,
+            ..self.multigrid
+        };
+        (can, newton)
+    }
+
     /// Levels of the grid hierarchy: one for Newton per level, the multigrid's otherwise.
     fn hierarchy_levels(&self) -> Option<usize> {
         match self.method {
@@ -359,12 +372,7 @@ pub fn solve_transient_observed(
     .map_err(|e| (empty(u_ref), e))?;
     // Single-level hierarchy for the Newton fallback, made when first needed.
     let mut newton: Option<Hierarchy> = None;
-    let can_fall_back =
-        opts.fallback && hier.depth() > 1 && opts.nodes <= crate::steady::NEWTON_FALLBACK_MAX_NODES;
-    let newton_opts = MultigridOptions {
-        max_cycles: 4,
-        ..opts.multigrid
-    };
+    let (can_fall_back, newton_opts) = opts.fallback_plan(&hier);
     let mut hist: Vec<History> = Vec::new(); // most recent last (at most 2 kept)
     let mut p_phys = vec![0.0; opts.nodes];
     let mut p_old_buf = vec![0.0; opts.nodes];
@@ -414,22 +422,8 @@ pub fn solve_transient_observed(
                         );
                         let mut mg = opts.multigrid;
                         mg.max_cycles = mg.max_cycles.max(6);
-                        let target = std::f64::consts::FRAC_PI_2;
-                        match hier.solve_fmg(&coeffs, &rheo, target, guess, &mg) {
-                            Err(_) if can_fall_back => {
-                                newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
-                                    nh.solve_newton(
-                                        &coeffs,
-                                        &rheo,
-                                        target,
-                                        guess,
-                                        crate::steady::NEWTON_MAX_ITERATIONS,
-                                        &mg,
-                                    )
-                                })
-                            }
-                            other => other,
-                        }
+                        let solvers = (&mut hier, &mut newton, can_fall_back);
+                        solve_steady_level(solvers, &coeffs, &rheo, guess, &mg)
                     }
                 }
                 Start::FilmConstant(h0) => {
@@ -594,6 +588,26 @@ fn newton_fallback(
     Ok(info)
 }
 
+/// The steady problem of a level (zero right-hand side) by FMG from the Hertzian start with
+/// central film `guess`, and by Newton if that fails and `can_fall_back`.
+fn solve_steady_level(
+    (hier, newton, can_fall_back): (&mut Hierarchy, &mut Option<Hierarchy>, bool),
+    coeffs: &Coefficients,
+    rheo: &crate::lubricant::Rheology,
+    guess: f64,
+    mg: &MultigridOptions,
+) -> Result<crate::multigrid::SolveInfo, EhlError> {
+    let target = std::f64::consts::FRAC_PI_2;
+    match hier.solve_fmg(coeffs, rheo, target, guess, mg) {
+        Err(_) if can_fall_back => newton_fallback(newton, hier, coeffs, rheo, |nh| {
+            nh.rhs_mut().fill(0.0);
+            let max_iter = crate::steady::NEWTON_MAX_ITERATIONS;
+            nh.solve_newton(coeffs, rheo, target, guess, max_iter, mg)
+        }),
+        other => other,
+    }
+}
+
 /// The physical result of a solved level (`u` the signed dimensionless speed: its sign names
 /// the outlet side).
 fn step_result(
@@ -684,12 +698,7 @@ pub fn solve_quasi_steady(
         Err(e) => return levels.iter().map(|_| Err(e.clone())).collect(),
     };
     let mut newton: Option<Hierarchy> = None;
-    let can_fall_back =
-        opts.fallback && hier.depth() > 1 && opts.nodes <= crate::steady::NEWTON_FALLBACK_MAX_NODES;
-    let newton_opts = MultigridOptions {
-        max_cycles: 4,
-        ..opts.multigrid
-    };
+    let (can_fall_back, newton_opts) = opts.fallback_plan(&hier);
     let mut out = Vec::with_capacity(levels.len());
     // Last success: physical grid and pressure (reused buffers) and film constant.
     let mut prev_x = vec![0.0; opts.nodes];
@@ -728,7 +737,6 @@ pub fn solve_quasi_steady(
             elastic,
         };
         hier.rhs_mut().fill(0.0);
-        let target = std::f64::consts::FRAC_PI_2;
         let mut mg = opts.multigrid;
         mg.max_cycles = mg.max_cycles.max(10);
         let result = match prev_h0 {
@@ -753,22 +761,8 @@ pub fn solve_quasi_steady(
                     contact.moes_l(lubricant.eta0, lubricant.alpha()),
                     elastic,
                 );
-                match hier.solve_fmg(&coeffs, &rheo, target, guess, &mg) {
-                    Err(_) if can_fall_back => {
-                        newton_fallback(&mut newton, &mut hier, &coeffs, &rheo, |nh| {
-                            nh.rhs_mut().fill(0.0);
-                            nh.solve_newton(
-                                &coeffs,
-                                &rheo,
-                                target,
-                                guess,
-                                crate::steady::NEWTON_MAX_ITERATIONS,
-                                &mg,
-                            )
-                        })
-                    }
-                    other => other,
-                }
+                let solvers = (&mut hier, &mut newton, can_fall_back);
+                solve_steady_level(solvers, &coeffs, &rheo, guess, &mg)
             }
         };
         let hmin = hier.h().iter().copied().fold(f64::INFINITY, f64::min);
