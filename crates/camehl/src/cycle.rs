@@ -617,6 +617,7 @@ fn summary(f: &Finished) -> Value {
                 "transient_max_residual": st.transient_max_residual,
                 "transient_max_load_error": st.transient_max_load_error,
                 "transient_cycles": st.transient_cycles,
+                "transient_fallback_angle_deg": r.rows.iter().filter(|r| r.transient.fallback).map(|r| round9(r.angle_deg)).collect::<Vec<_>>(),
                 "u_ref_m_per_s": st.u_ref,
                 "spring_revolutions": r.history.spring_run.revolutions,
                 "spring_periodicity": r.history.spring_run.periodicity,
