@@ -1,30 +1,53 @@
-//! Simultaneous ("line") relaxation of the Reynolds equation: every change of one sweep is
-//! solved from one banded linear system (Venner & Lubrecht 2000, §8.3 and ch. 10: Gauss–Seidel
-//! and Jacobi-distributive *line* relaxation; in a line contact the line is the whole grid).
+//! Simultaneous ("line") relaxation of the Reynolds equation with the load balance: every
+//! change of one sweep, and the change of H₀, are solved from one bordered banded linear
+//! system (the line relaxation of Venner & Lubrecht, *Multilevel Methods in Lubrication*,
+//! 2000, where Gauss–Seidel and Jacobi-distributive changes are solved together along a grid
+//! line; in a line contact the line is the whole grid).
 //!
-//! The changes are written `ΔP = T δ`, column `j` of `T` being
+//! # The changes
+//! They are written `ΔP = T δ`, column `j` of `T` being
 //!
-//! - `e_j` (a Gauss–Seidel column) where the Poiseuille term dominates, i.e. where
-//!   `(ε_{j−½} + ε_{j+½})/Δ² ≥ κ |elastic part of ∂L_j/∂P_j|` (as in [`super::relax`]);
+//! - `e_j` (a Gauss–Seidel column) where the Poiseuille term dominates,
+//!   `(Δ/Δ_ref)² (ε_{j−½} + ε_{j+½})/Δ² ≥ κ |elastic part of ∂L_j/∂P_j|`, with `Δ_ref` the
+//!   spacing of a 33-node grid on the domain (`Level::switch_scale`: every level makes the
+//!   same choice; at each level's own scale every column of a fine grid would be
+//!   Gauss–Seidel, and the dropped kernel tail made the sweep diverge);
 //! - `e_j − (e_{j−1} + e_{j+1})/2` (a Jacobi-distributive column) elsewhere: the second
 //!   difference turns the long-range kernel `K_m ~ ln m` into `K̃_m ~ 1/m²`, so that the
 //!   first-kind integral equation of the high-pressure zone becomes banded.
 //!
-//! The system `(J T)_band δ = r`, `r = f − L(P)`, keeps the exact entries of `J T` within
-//! `w` = `HALF_BAND` (3) of the diagonal and drops the rest. `J = ∂L/∂P` is the analytic
-//! Jacobian of `crate::newton::linearise` (Poiseuille, including `∂ε/∂P` through η̄, ρ̄ and H;
-//! wedge and squeeze through ρ̄ and H; `∂H_m/∂P_j = −K_{m−j}/π`). A node is held (`δ_j = 0`,
-//! `ΔP_j = 0`) where it is cavitated and its equation does not ask for pressure (`P_j = 0`,
-//! `r_j ≥ 0`), the active set of [`crate::newton`]. The update is
-//! `P ← max(P + T(ω ∘ δ), 0)` with `ω_gs` on Gauss–Seidel columns and `ω_ja` on distributive
-//! ones (and the pressure-increase limit of `relax::limited`).
+//! # The system
+//! `(J T)_band δ + b δH₀ = r`, `c·δ = g/Δ − Σ P`: `r = f − L(P)`; `J = ∂L/∂P` is the analytic
+//! Jacobian of `crate::newton::linearise` (Poiseuille, including `∂ε/∂P` through η̄, ρ̄ and
+//! H; wedge and squeeze through ρ̄ and H; `∂H_m/∂P_j = −K_{m−j}/π`), of which the entries of
+//! `J T` within `w` = `HALF_BAND` (3) of the diagonal are kept; `b = ∂L/∂H₀`; `c_j` the load
+//! change of column `j` (1 for Gauss–Seidel, 0 for a distributive column away from held
+//! nodes); `g` the level's load target. It is solved as `x₁ = A⁻¹r`, `x₂ = A⁻¹b`,
+//! `δH₀ = (c·x₁ − (g/Δ − ΣP))/(c·x₂)`, `δ = x₁ − δH₀ x₂` by Gaussian elimination with
+//! partial pivoting in `O(N w²)`. `δH₀` is used only where the banded model has the physical
+//! sign (`c·x₂ > 0`: a thicker gap carries less load) and is limited to a quarter of the
+//! thinnest wet film. A node is held (`δ_j = 0`, `ΔP_j = 0`) where it is cavitated and its
+//! equation does not ask for pressure (`P_j = 0`, `r_j ≥ 0`), the active set of
+//! [`crate::newton`].
 //!
-//! The banded system is solved by Gaussian elimination with partial pivoting in
-//! `O(N w²)`; with one FFT for the film update a sweep costs O(N log N) and allocates nothing.
-//! Where the Poiseuille term dominates this is a Newton step of the local problem, so the
-//! inlet and outlet (where point Gauss–Seidel is fragile under piezoviscosity: `ε ∝ e^{−ᾱP}`)
-//! are solved rather than smoothed; in the Hertzian zone it is Jacobi-distributive relaxation
-//! with the neighbours' coupling solved together.
+//! # The update and its safeguards
+//! - `P ← max(P + t T(ω ∘ δ), 0)`, `H₀ ← H₀ + t ω_gs δH₀`, with `ω_gs` on Gauss–Seidel columns,
+//!   `ω_ja` on distributive ones and the pressure-increase limit of `relax::limited`;
+//! - backtracking: `t = 1, ½, … ¹⁄₁₆` while the step multiplies the merit (the larger of the
+//!   relative residual, with the complementarity violation, and the relative load error) by
+//!   more than `GROWTH` or thins a negative film where the fluid is pressurised; the step is
+//!   dropped otherwise. This keeps the sweep out of the degenerate states that satisfy the
+//!   masked residual (everything cavitated, or a runaway pressure under a collapsed film);
+//! - before the solve, each free boundary is walked into the cavitated zone as far as the
+//!   equations ask for pressure (`extend_free_boundaries`), kept if it does not raise the
+//!   merit: the active set alone moves a boundary one node per sweep, and near an
+//!   entrainment reversal the outlet moves tens of nodes per time step.
+//!
+//! Where the Poiseuille term dominates a sweep is a Newton step of the local problem, so the
+//! inlet and outlet (where point Gauss–Seidel is fragile under piezoviscosity:
+//! `ε ∝ e^{−ᾱP}`) are solved rather than smoothed; in the Hertzian zone it is
+//! Jacobi-distributive relaxation with the neighbours' coupling solved together. A sweep
+//! costs O(N log N) (one FFT deflection per trial step) and allocates nothing.
 
 use super::level::Level;
 use crate::lubricant::Rheology;
