@@ -102,13 +102,14 @@ fn converges_in_the_piezoviscous_corner_at_1025() {
 
 #[test]
 fn reduction_per_cycle() {
-    // Measured: M = 5, L = 5: factor 0.13 (N = 257), M = 20, L = 10: 0.17 (N = 1025).
+    // Measured: M = 5, L = 5, N = 257: 4 cycles, factor 0.023; M = 20, L = 10, N = 1025:
+    // 4 cycles, factor 0.014.
     pin_factor(5.0, 5.0, 257, 12, 0.3);
     pin_factor(20.0, 10.0, 1025, 12, 0.3);
 }
 
 /// Work per unknown: the cycles after FMG at the default tolerance do not grow with N
-/// (measured at M = 20, L = 10: 2 / 3 / 2 at N = 257 / 1025 / 4097), so the cost grows as a
+/// (measured at M = 20, L = 10: 1 / 1 / 2 at N = 257 / 1025 / 4097), so the cost grows as a
 /// cycle does, O(N log N). (To 1e-12 the cycle at N = 4097 slows to 0.7 per cycle once the
 /// roughness guard is on: a known limit, see `BENCHMARKS.md`.)
 #[test]
