@@ -459,6 +459,14 @@ pub(crate) fn measure(lv: &mut Level, c: &Coefficients) -> (f64, f64) {
     (rel, (g - lv.load()) / g)
 }
 
+/// The larger of [`measure`]'s relative residual and relative load error, infinity if not
+/// finite: the merit by which the coarse solve and the line relaxation judge a step.
+pub(crate) fn merit(lv: &mut Level, c: &Coefficients) -> f64 {
+    let (r, l) = measure(lv, c);
+    let m = r.max(l.abs());
+    if m.is_finite() { m } else { f64::INFINITY }
+}
+
 /// Newton–Raphson on the finest grid of a single-level problem: `lv` holds the start, the
 /// result is left in it. Fails with [`EhlError::NotConverged`] (iterations, residual, load
 /// error) or [`EhlError::Diverged`].

@@ -13,20 +13,13 @@
 
 use super::level::Level;
 use crate::lubricant::Rheology;
-use crate::newton::{Newton, Stop};
+use crate::newton::{Newton, Stop, merit};
 use crate::reynolds::Coefficients;
 
 /// Work arrays of the coarse Newton solver (allocated once, for one grid size).
 pub(crate) struct CoarseNewton {
     newton: Newton,
     p_entry: Vec<f64>,
-}
-
-/// The larger of the relative residual and the relative load error (non-finite: infinity).
-fn merit(lv: &mut Level, c: &Coefficients) -> f64 {
-    let (r, l) = crate::newton::measure(lv, c);
-    let m = r.max(l.abs());
-    if m.is_finite() { m } else { f64::INFINITY }
 }
 
 impl CoarseNewton {

@@ -51,6 +51,7 @@
 
 use super::level::Level;
 use crate::lubricant::Rheology;
+use crate::newton::merit;
 use crate::reynolds::{self, Coefficients};
 
 /// Half bandwidth `w` of the relaxation system.
@@ -136,7 +137,6 @@ pub(crate) fn sweep(
         }
     }
     let film_before = min_wet_film(lv);
-    lv.delta.fill(0.0);
     if let Some(dh0) = relax_into(lv, &mut work, c, omega_gs, omega_ja, switch, rheo) {
         // Backtracking: the step is halved while it makes the level's problem worse (a
         // merit more than `GROWTH` times larger, or a thinner negative film where the fluid
@@ -246,14 +246,6 @@ fn min_wet_film(lv: &Level) -> f64 {
         .filter(|&i| lv.p[i] > 0.0)
         .map(|i| lv.h[i])
         .fold(f64::INFINITY, f64::min)
-}
-
-/// The larger of the relative residual (with the complementarity violation) and the
-/// relative load error; infinity if not finite.
-pub(crate) fn merit(lv: &mut Level, c: &Coefficients) -> f64 {
-    let (r, l) = crate::newton::measure(lv, c);
-    let m = r.max(l.abs());
-    if m.is_finite() { m } else { f64::INFINITY }
 }
 
 fn relax_into(
@@ -394,9 +386,7 @@ fn relax_into(
         }
     }
     // Apply ΔP = T (ω ∘ δ).
-    for k in 0..n {
-        lv.delta[k] = 0.0;
-    }
+    lv.delta.fill(0.0);
     for col in 0..m {
         let j = col + 1;
         if work.held[j] {
