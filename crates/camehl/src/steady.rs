@@ -138,6 +138,11 @@ pub struct Args {
     /// Maximum multigrid cycles on the finest grid, >= 1.
     #[arg(long, value_name = "CYCLES", default_value_t = MultigridOptions::default().max_cycles)]
     cycles: usize,
+    /// Convergence tolerance on the relative residual and the relative load error, in
+    /// [1e-14, 1e-3]. The default reaches the discretisation error at N <= 1025; on finer
+    /// grids check a result at a tighter tolerance (BENCHMARKS.md).
+    #[arg(long, value_name = "TOL", default_value_t = MultigridOptions::default().tolerance)]
+    tolerance: f64,
     /// Algorithm.
     #[arg(long, value_enum, default_value_t = MethodArg::Multigrid)]
     method: MethodArg,
@@ -290,6 +295,12 @@ impl Args {
         if self.cycles < 1 {
             bail_input!("--cycles = {}: must be >= 1", self.cycles);
         }
+        if !(1e-14..=1e-3).contains(&self.tolerance) {
+            bail_input!(
+                "--tolerance = {}: must be between 1e-14 and 1e-3",
+                self.tolerance
+            );
+        }
         let mut options = SteadyOptions {
             nodes: n,
             domain,
@@ -304,6 +315,7 @@ impl Args {
         };
         options.multigrid.levels = self.levels;
         options.multigrid.max_cycles = self.cycles;
+        options.multigrid.tolerance = self.tolerance;
         Ok(Settings {
             contact,
             lubricant,
@@ -362,6 +374,9 @@ struct Solver {
     convergence_factor: f64,
     converged: bool,
     fallback: bool,
+    /// Whether the multigrid's first attempt failed and a second one, with the H₀ update in
+    /// the relaxation of every level, gave the solution (grids finer than 2049 nodes only).
+    retried: bool,
     /// The algorithm that produced the solution (`newton` after a fallback).
     method: &'static str,
     domain: [f64; 2],
@@ -430,6 +445,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             convergence_factor: sol.info.convergence_factor,
             converged: sol.info.converged,
             fallback: sol.info.fallback,
+            retried: sol.info.retried,
             method: used,
             domain: [x0.min(x1), x0.max(x1)],
             residual_history: sol.info.residual_history.clone(),
@@ -562,6 +578,8 @@ fn print_summary(r: &Report) {
         s.domain[1],
         if s.fallback {
             " (multigrid failed: Newton fallback)"
+        } else if s.retried {
+            " (second attempt, H0 updated on every level)"
         } else {
             ""
         }

@@ -65,6 +65,7 @@ fn json_has_the_issue_fields() {
     assert!(num(s, "residual") < 1e-8 && num(s, "load_error").abs() < 1e-8);
     assert_eq!(s["converged"], true);
     assert_eq!(s["fallback"], false);
+    assert_eq!(s["retried"], false);
     assert_eq!(s["method"], "multigrid");
     assert_eq!(s["nodes"], 257);
     // The requested groups come back, and the films are consistent with each other.
@@ -131,6 +132,8 @@ fn bad_input_exits_2_naming_option_and_range() {
         (&["--moes-m", "0", "--moes-l", "10"], "--moes-m = 0"),
         (&["--moes-m", "5", "--moes-l", "-1"], "--moes-l = -1"),
         (&["--cycles", "0"], "--cycles = 0"),
+        (&["--tolerance", "0"], "--tolerance = 0"),
+        (&["--tolerance", "NaN"], "--tolerance = NaN"),
     ];
     for (extra, needle) in cases {
         let mut args = vec!["steady"];
@@ -153,6 +156,20 @@ fn bad_input_exits_2_naming_option_and_range() {
         let o = camehl(&args, dir.path());
         assert_eq!(o.status.code(), Some(2), "{extra:?}: {}", stderr(&o));
     }
+}
+
+/// `--tolerance` reaches the solver: the residual and load error reported are below it.
+#[test]
+fn tolerance_is_honoured() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = FAST.to_vec();
+    args.extend(["--tolerance", "1e-11", "--json"]);
+    let o = camehl(&args, dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = &v["solver"];
+    assert!(s["residual"].as_f64().unwrap() < 1e-11, "{s}");
+    assert!(s["load_error"].as_f64().unwrap().abs() < 1e-11, "{s}");
 }
 
 #[test]

@@ -163,6 +163,9 @@ impl Default for TransientOptions {
             multigrid: MultigridOptions {
                 coarse_iterations: 40,
                 max_cycles: 30,
+                // A warm-started level needs the H₀ update on its finest grid (without it the
+                // reversal history at N = 1025 fell back to Newton on 1423 levels).
+                h0_relax_max_nodes: usize::MAX,
                 ..MultigridOptions::default()
             },
             start: Start::Steady,

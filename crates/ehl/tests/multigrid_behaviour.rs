@@ -119,6 +119,61 @@ fn cycles_do_not_grow_with_n() {
     }
 }
 
+/// Converged to the discretisation error, not only to the residual tolerance: at M = 20,
+/// L = 10 the change of h_c between the default tolerance (1e-8) and 3e-12 is below a
+/// quarter of the discretisation error of h_c, estimated by Richardson from the grid with
+/// half the nodes (`|h_c(N) − h_c(N/4)|/15`, second order as measured in
+/// `grid_convergence.rs`; the grids are four times apart). Measured ratios: 0.015, 0.011 and
+/// 0.16 at N = 1025, 4097 and 16385, with 1, 3 and 2 cycles after FMG. At N = 16385 this
+/// needs the H₀ update to stay out of the relaxation of the levels finer than 2049 nodes
+/// (`MultigridOptions::h0_relax_max_nodes`): with it on every level the same tolerance
+/// stopped at 80 times the discretisation error, in a slow mode (0.87 per cycle) that the
+/// residual hardly sees.
+#[test]
+fn reaches_the_discretisation_error_at_fine_grids() {
+    let mut coarse = solve_tol(20.0, 10.0, 257, 3e-12).summary_dimless.h_central;
+    for (n, max_cycles) in [(1025, 2), (4097, 4), (16385, 3)] {
+        let tight = solve_tol(20.0, 10.0, n, 3e-12).summary_dimless.h_central;
+        let s = solve_tol(20.0, 10.0, n, 1e-8);
+        check_solution(&s);
+        let disc = (tight - coarse).abs() / 15.0;
+        let alg = (s.summary_dimless.h_central - tight).abs();
+        eprintln!(
+            "N = {n}: cycles {}, algebraic {alg:.2e}, discretisation {disc:.2e}, ratio {:.3}",
+            s.info.cycles,
+            alg / disc
+        );
+        assert!(!s.info.retried && !s.info.fallback);
+        assert!(s.info.cycles <= max_cycles, "cycles {}", s.info.cycles);
+        assert!(alg < 0.25 * disc, "N = {n}: {alg:.2e} vs {disc:.2e}");
+        coarse = tight;
+    }
+}
+
+/// Where the first attempt (H₀ left to the coarse grids on the levels finer than 2049 nodes)
+/// does not converge, the solve is repeated with the H₀ update on every level and says so.
+/// Measured with the map's oil and steel (`newton_map.rs`) at M = 200, L = 25, N = 4097: the
+/// first attempt stalls, the second converges in 15 cycles.
+#[test]
+fn a_failed_first_attempt_is_retried_with_h0_on_every_level() {
+    let lub = ehl::Lubricant::new(
+        0.04,
+        ehl::Viscosity::Barus { alpha: 2.2e-8 },
+        ehl::Density::Incompressible,
+    )
+    .unwrap();
+    let c = ehl::LineContact::from_moes(200.0, 25.0, 0.02, 2.2e11, 0.04, 2.2e-8, 1.0).unwrap();
+    let opts = SteadyOptions {
+        nodes: 4097,
+        fallback: false,
+        ..SteadyOptions::default()
+    };
+    let s = solve_steady(&c, &lub, &opts).expect("converges on the second attempt");
+    check_solution(&s);
+    eprintln!("cycles {}, retried {}", s.info.cycles, s.info.retried);
+    assert!(s.info.retried && s.info.converged && !s.info.fallback);
+}
+
 /// The same discrete problem: the multigrid and Newton agree to what the residual
 /// tolerance 1e-8 allows (the condition of the discrete problem is large: the high-pressure
 /// zone is a first-kind integral equation). Measured at M = 5, L = 5, N = 257: max |ΔP| =

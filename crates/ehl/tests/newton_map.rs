@@ -120,7 +120,7 @@ fn multigrid_map() {
         0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0,
     ];
     let ls: [f64; 7] = [0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0];
-    for n in [257, 1025, 4097] {
+    for n in [257, 1025, 4097, 16385] {
         let mut ok = 0;
         println!("N = {n}: cycles after FMG (— not converged)");
         print!("| L \\ M |");

@@ -48,6 +48,8 @@ pub(crate) struct Level {
     pub switch_scale: f64,
     /// Work arrays of the line relaxation.
     pub line: super::line::LineWork,
+    /// Whether the line relaxation updates H₀ from the load balance on this level.
+    pub h0_in_sweep: bool,
 }
 
 impl Level {
@@ -87,6 +89,7 @@ impl Level {
             deflection: FftDeflection::new(n),
             line: super::line::LineWork::new(n, dx),
             switch_scale: 1.0,
+            h0_in_sweep: true,
         }
     }
 

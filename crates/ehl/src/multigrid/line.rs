@@ -25,8 +25,9 @@
 //! nodes); `g` the level's load target. It is solved as `x₁ = A⁻¹r`, `x₂ = A⁻¹b`,
 //! `δH₀ = (c·x₁ − (g/Δ − ΣP))/(c·x₂)`, `δ = x₁ − δH₀ x₂` by Gaussian elimination with
 //! partial pivoting in `O(N w²)`. `δH₀` is used only where the banded model has the physical
-//! sign (`c·x₂ > 0`: a thicker gap carries less load) and is limited to a quarter of the
-//! thinnest wet film. A node is held (`δ_j = 0`, `ΔP_j = 0`) where it is cavitated and its
+//! sign (`c·x₂ > 0`: a thicker gap carries less load), is limited to a quarter of the
+//! thinnest wet film, and is made only on the levels that `Level::h0_in_sweep` allows
+//! (`MultigridOptions::h0_relax_max_nodes`; elsewhere `δH₀ = 0` and the load row is unused). A node is held (`δ_j = 0`, `ΔP_j = 0`) where it is cavitated and its
 //! equation does not ask for pressure (`P_j = 0`, `r_j ≥ 0`), the active set of
 //! [`crate::newton`].
 //!
@@ -377,7 +378,7 @@ fn relax_into(
             .filter(|&i| lv.p[i] > 0.0 && lv.h[i] > 0.0)
             .map(|i| lv.h[i])
             .fold(f64::INFINITY, f64::min);
-        if cx2 > 0.0 && cx2.is_finite() && h_ref.is_finite() {
+        if lv.h0_in_sweep && cx2 > 0.0 && cx2.is_finite() && h_ref.is_finite() {
             let lim = 0.25 * h_ref;
             dh0 = ((cx1 - r_load) / cx2).clamp(-lim, lim);
             for col in 0..m {

@@ -4,8 +4,10 @@
 //! last. One FAS cycle on level k (Brandt 1977; Venner & Lubrecht 2000, ch. 3 and 8):
 //!
 //! 1. ν₁ relaxation sweeps (default: the simultaneous line relaxation of [`mod@line`], which also
-//!    updates H₀ from the load balance; the point relaxation of [`relax`] is kept as an
-//!    option), then the residual `r^h = f^h − L^h(P^h)` (zero where the fluid is cavitated);
+//!    updates H₀ from the load balance on the levels of at most
+//!    [`MultigridOptions::h0_relax_max_nodes`] nodes; the point relaxation of [`relax`] is
+//!    kept as an option), then the residual `r^h = f^h − L^h(P^h)` (zero where the fluid is
+//!    cavitated);
 //! 2. coarse solution by restriction `P^H = Î P^h` ([`transfer`]), coarse right-hand side
 //!    `f^H = L^H(P^H) + I_h^H r^h` (full weighting), the coarse film corrected so that it
 //!    starts equal to the fine film, and the FAS-corrected load target
@@ -75,6 +77,19 @@ pub struct MultigridOptions {
     /// N = 1025) its correction there makes the cycle diverge, but where it can (N = 4097,
     /// M = 20, L = 10) withholding it slows the cycle from 0.19 to 0.75 per cycle.
     pub roughness_guard: f64,
+    /// The line relaxation updates H₀ from the load balance on levels of at most this many
+    /// nodes; on finer levels H₀ comes from the coarse grids (FAS) until a cycle fails to
+    /// reduce the residual, after which every level updates it for the rest of the solve
+    /// (and [`Hierarchy::solve_fmg`] retries with it on every level if the solve fails).
+    ///
+    /// Default 2049. The banded model of the relaxation sees only the local response of the
+    /// load to H₀; on the finest levels of a deep hierarchy its H₀ changes fight the coarse
+    /// grid's, and a slow mode (the outlet spike's height with H₀, 0.87 per cycle) is left
+    /// that the residual hardly sees: at N = 16385, M = 20, L = 10 the tolerance 1e-8 was met
+    /// with h_c 80 times its discretisation error away from the converged value; with the
+    /// default, at 0.16 times, in 2 cycles (`tests/multigrid_behaviour.rs`). The transient
+    /// driver sets `usize::MAX`: a warm-started level needs the update on its finest grid.
+    pub h0_relax_max_nodes: usize,
 }
 
 impl Default for MultigridOptions {
@@ -91,6 +106,7 @@ impl Default for MultigridOptions {
             coarse_iterations: 30,
             free_boundary_guard: 1,
             roughness_guard: 0.03,
+            h0_relax_max_nodes: 2049,
         }
     }
 }
@@ -116,6 +132,9 @@ pub struct SolveInfo {
     pub converged: bool,
     /// Whether the multigrid cycle failed and Newton on the finest grid gave the solution.
     pub fallback: bool,
+    /// Whether the first FMG solve failed and the solution comes from a second one with the
+    /// H₀ update in the relaxation of every level ([`Hierarchy::solve_fmg`]).
+    pub retried: bool,
 }
 
 /// Levels a grid of `n` nodes supports: `n = 2^(L−1) (n_0 − 1) + 1` with `n_0 ≥ min_coarse`.
@@ -273,7 +292,37 @@ impl Hierarchy {
 
     /// Solves the problem `L(P) = f` with load `target` on the finest grid by FMG (from a
     /// Hertzian start with central film `h_central_guess`) followed by FAS cycles.
+    ///
+    /// If some level is finer than `opts.h0_relax_max_nodes` and that solve fails, it is
+    /// repeated from the start with the H₀ update on every level (`SolveInfo::retried`); the
+    /// first attempt's error is returned if both fail.
     pub fn solve_fmg(
+        &mut self,
+        c: &Coefficients,
+        rheo: &Rheology,
+        target: f64,
+        h_central_guess: f64,
+        opts: &MultigridOptions,
+    ) -> Result<SolveInfo, EhlError> {
+        let first = self.fmg_attempt(c, rheo, target, h_central_guess, opts);
+        match first {
+            Err(e) if self.levels.iter().any(|l| l.n > opts.h0_relax_max_nodes) => {
+                let every_level = MultigridOptions {
+                    h0_relax_max_nodes: usize::MAX,
+                    ..*opts
+                };
+                let mut info = self
+                    .fmg_attempt(c, rheo, target, h_central_guess, &every_level)
+                    .map_err(|_| e)?;
+                info.retried = true;
+                Ok(info)
+            }
+            r => r,
+        }
+    }
+
+    /// One FMG start and the FAS cycles after it (see [`Self::solve_fmg`]).
+    fn fmg_attempt(
         &mut self,
         c: &Coefficients,
         rheo: &Rheology,
@@ -386,6 +435,7 @@ impl Hierarchy {
             load_error: rep.load_error,
             converged: true,
             fallback: false,
+            retried: false,
         })
     }
 
@@ -420,6 +470,7 @@ impl Hierarchy {
             let now = res.max(load_err.abs());
             if now >= prev {
                 run_opts.roughness_guard = opts.roughness_guard;
+                run_opts.h0_relax_max_nodes = usize::MAX;
             }
 
             info.cycles = cycle + 1;
@@ -471,6 +522,7 @@ impl Hierarchy {
             self.coarse_solve(0, c, rheo, opts);
             return;
         }
+        self.levels[k].h0_in_sweep = self.levels[k].n <= opts.h0_relax_max_nodes;
         for _ in 0..opts.pre_sweeps {
             relax::sweep(&mut self.levels[k], c, rheo, &opts.relaxation);
         }
