@@ -27,9 +27,9 @@
 //! partial pivoting in `O(N w²)`. `δH₀` is used only where the banded model has the physical
 //! sign (`c·x₂ > 0`: a thicker gap carries less load), is limited to a quarter of the
 //! thinnest wet film, and is made only on the levels that `Level::h0_in_sweep` allows
-//! (`MultigridOptions::h0_relax_max_nodes`; elsewhere `δH₀ = 0` and the load row is unused). A node is held (`δ_j = 0`, `ΔP_j = 0`) where it is cavitated and its
-//! equation does not ask for pressure (`P_j = 0`, `r_j ≥ 0`), the active set of
-//! [`crate::newton`].
+//! (`MultigridOptions::h0_relax_max_nodes`; elsewhere `δH₀ = 0` and the load row is
+//! unused). A node is held (`δ_j = 0`, `ΔP_j = 0`) where it is cavitated and its equation
+//! does not ask for pressure (`P_j = 0`, `r_j ≥ 0`), the active set of [`crate::newton`].
 //!
 //! # The update and its safeguards
 //! - `P ← max(P + t T(ω ∘ δ), 0)`, `H₀ ← H₀ + t ω_gs δH₀`, with `ω_gs` on Gauss–Seidel columns,
