@@ -123,9 +123,9 @@ fn cycles_do_not_grow_with_n() {
 /// L = 10 the change of h_c between the default tolerance (1e-8) and 3e-12 is below a
 /// quarter of the discretisation error of h_c, estimated by Richardson from the grid with a
 /// quarter of the intervals (`|h_c(N) − h_c(N/4)|/15`, second order as measured in
-/// `grid_convergence.rs`). Measured ratios: 0.015, 0.010 and
-/// 0.16 at N = 1025, 4097 and 16385, with 1, 3 and 2 cycles after FMG. At N = 16385 this
-/// needs the H₀ update to stay out of the relaxation of the levels finer than 2049 nodes
+/// `grid_convergence.rs`). Measured ratios: 0.015, 0.010 and 0.16 at N = 1025, 4097 and
+/// 16385, with 1, 3 and 2 cycles after FMG. At N = 16385 this needs the H₀ update to stay
+/// out of the relaxation of the levels finer than 2049 nodes
 /// (`MultigridOptions::h0_relax_max_nodes`): with it on every level the same tolerance
 /// stopped at 80 times the discretisation error, in a slow mode (0.87 per cycle) that the
 /// residual hardly sees.
