@@ -9,7 +9,9 @@
 //! the domain in Hertzian half-widths (default `auto`, the steady solver's choice; `-100,100`
 //! for a wide domain). Options: `ms=…`, `ls=…` (comma lists of the map's M and L), `maxm=M`
 //! (the largest M solved on each grid: the cells above it are skipped, e.g. M ≤ 200 at 65537
-//! nodes) and `tol=`, `ftol=` (the tolerances). Per cell it prints the Newton steps on the
+//! nodes), `tol=`, `ftol=` (the tolerances) and `steps=1` (after each grid's table, the Newton
+//! steps of every converged cell: step length `t`, with `*` where the merit rose and the
+//! shortest trial was kept, and the linear solve's residual reduction). Per cell it prints the Newton steps on the
 //! finest grid, or the error kind (`nc` not converged, `un` unresolved, `fc` film collapsed,
 //! `dv` diverged); per grid a summary: cells converged, Newton steps and multigrid cycles on
 //! the finest grid, work units (one FFT deflection on the finest grid) and wall time, each
@@ -49,6 +51,7 @@ fn main() {
     ];
     let mut ls = vec![0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
     let mut max_m = f64::INFINITY;
+    let mut show_steps = false;
     let mut opts = SteadyOptions::default();
     for (i, a) in args.iter().enumerate() {
         if let Some((k, v)) = a.split_once('=') {
@@ -58,6 +61,7 @@ fn main() {
                 "ms" => ms = list(),
                 "ls" => ls = list(),
                 "maxm" => max_m = v.parse().expect("number"),
+                "steps" => show_steps = v != "0",
                 "tol" => opts.multigrid.tolerance = v.parse().expect("number"),
                 "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
                 _ => panic!("unknown option {k}"),
@@ -84,6 +88,7 @@ fn main() {
         }
         println!();
         let mut stats = Vec::new();
+        let mut step_lines = Vec::new();
         let (mut ok, mut tried) = (0, 0);
         for &l in &ls {
             print!("{l:>6}");
@@ -114,6 +119,22 @@ fn main() {
                 let cell = match r {
                     Ok(s) => {
                         ok += 1;
+                        if show_steps {
+                            let trace: Vec<String> = s
+                                .info
+                                .steps
+                                .iter()
+                                .map(|st| {
+                                    format!(
+                                        "{}{:.3}/{:.0e}",
+                                        if st.merit_rose { "*" } else { "" },
+                                        st.step_length,
+                                        st.linear_reduction
+                                    )
+                                })
+                                .collect();
+                            step_lines.push(format!("M = {m}, L = {l}: {}", trace.join(" ")));
+                        }
                         stats.push(Cell {
                             steps: s.info.iterations as f64,
                             cycles: s.info.cycles as f64,
@@ -133,6 +154,9 @@ fn main() {
                 std::io::stdout().flush().expect("stdout");
             }
             println!();
+        }
+        for line in &step_lines {
+            println!("  {line}");
         }
         let (it, itx) = median_max(&stats, |s| s.steps);
         let (cy, cyx) = median_max(&stats, |s| s.cycles);

@@ -282,6 +282,24 @@ fn textbook_case_multigrid_behaviour() {
     assert!(i.film_error <= SteadyOptions::default().multigrid.film_tolerance);
     assert_eq!(i.residual_history.len(), i.iterations);
     assert_eq!(i.residual_history.last().copied(), Some(i.residual));
+    // The step records agree with the history, and on this textbook cell every linear solve
+    // reaches its tolerance and the last step is a full Newton step.
+    assert_eq!(i.steps.len(), i.iterations);
+    for (st, r) in i.steps.iter().zip(&i.residual_history) {
+        assert_eq!(st.residual, *r);
+        assert!(st.step_length > 0.0 && st.step_length <= 1.0, "{st:?}");
+        assert!(st.krylov_iterations >= 1, "{st:?}");
+        assert!(st.held >= 2, "{st:?}");
+    }
+    let last = i.steps.last().expect("at least one step");
+    assert!(!last.merit_rose && last.step_length == 1.0, "{last:?}");
+    assert!(
+        i.steps
+            .iter()
+            .all(|st| st.linear_reduction <= SteadyOptions::default().multigrid.linear_tolerance),
+        "{:?}",
+        i.steps
+    );
 }
 
 /// The whole map on fine grids, with the table the example prints; fails listing every cell

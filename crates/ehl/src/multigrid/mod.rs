@@ -126,6 +126,32 @@ impl MultigridOptions {
     }
 }
 
+/// What one Newton step on the finest grid did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NewtonStep {
+    /// Relative residual after the step.
+    pub residual: f64,
+    /// Relative load error after the step.
+    pub load_error: f64,
+    /// Step length `t` of the line search (the shortest trial, ¹⁄₃₂, where no trial lowered the
+    /// merit).
+    pub step_length: f64,
+    /// Whether no trial lowered the merit, so that the shortest trial was kept with the
+    /// cavitation the full step predicts.
+    pub merit_rose: bool,
+    /// FGMRES iterations (multigrid cycles) of the step's linear solve.
+    pub krylov_iterations: usize,
+    /// Residual reduction the linear solve reached (its tolerance is
+    /// [`MultigridOptions::linear_tolerance`]).
+    pub linear_reduction: f64,
+    /// Nodes held at zero pressure in the step's linearisation (the two ends included).
+    pub held: usize,
+    /// Pressurised nodes after the step.
+    pub pressurised: usize,
+    /// Change of `H₀` over the step.
+    pub h0_change: f64,
+}
+
 /// What the solver did.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SolveInfo {
@@ -141,6 +167,8 @@ pub struct SolveInfo {
     pub work_units: f64,
     /// Relative residual after each Newton step on the finest grid.
     pub residual_history: Vec<f64>,
+    /// What each Newton step on the finest grid did.
+    pub steps: Vec<NewtonStep>,
     /// Final relative residual.
     pub residual: f64,
     /// Final relative load-balance error `(g − ΔΣP)/g`.
@@ -205,6 +233,7 @@ struct Outcome {
     load_error: f64,
     film_error: f64,
     history: Vec<f64>,
+    steps: Vec<NewtonStep>,
     converged: bool,
 }
 
@@ -222,6 +251,8 @@ pub(crate) struct Hierarchy {
     /// Scratch of the relaxation.
     scratch: Vec<f64>,
     p_save: Vec<f64>,
+    /// The last line search: the step length kept and whether the merit rose.
+    last_step: (f64, bool),
 }
 
 impl std::fmt::Debug for Hierarchy {
@@ -288,6 +319,7 @@ impl Hierarchy {
             load_weight: 1.0,
             scratch: vec![0.0; nodes],
             p_save: vec![0.0; nodes],
+            last_step: (0.0, false),
         })
     }
 
@@ -495,6 +527,7 @@ impl Hierarchy {
                 _ => 0.0,
             },
             residual_history: out.history,
+            steps: out.steps,
             residual: out.residual,
             load_error: out.load_error,
             film_error: out.film_error,
@@ -594,6 +627,7 @@ impl Hierarchy {
             );
             out.cycles += rep.iterations;
             out.iterations = it + 1;
+            let h0_before = self.levels[k].h0;
             // Line search on the merit.
             let mut accepted = self.line_search(k, c, fluid, stop.tolerance);
             if !accepted && self.project_predicted_cavitation(k, c, fluid) {
@@ -605,6 +639,22 @@ impl Hierarchy {
             let (r, l) = lv.measure(c);
             (out.residual, out.load_error) = (r, l);
             out.history.push(r);
+            let (step_length, merit_rose) = if accepted {
+                self.last_step
+            } else {
+                (0.0, true)
+            };
+            out.steps.push(NewtonStep {
+                residual: r,
+                load_error: l,
+                step_length,
+                merit_rose,
+                krylov_iterations: rep.iterations,
+                linear_reduction: rep.reduction,
+                held: self.lins[k].lin.held.iter().filter(|h| **h).count(),
+                pressurised: lv.p.iter().filter(|p| **p > 0.0).count(),
+                h0_change: lv.h0 - h0_before,
+            });
             if !accepted || !r.is_finite() || !lv.h0.is_finite() {
                 break;
             }
@@ -745,10 +795,12 @@ impl Hierarchy {
             // linearise about.
             let film_ok = (film > 0.0 || film >= film0) && lv.load() >= LEAST_LOAD * lv.load_target;
             if film_ok && (phi(lv) <= phi0 * (1.0 - 1e-4 * t) || lv.merit(c) < 0.1 * tolerance) {
+                self.last_step = (t, false);
                 return true;
             }
             t *= 0.5;
         }
+        self.last_step = (2.0 * t, true);
         // No trial lowered the merit: the shortest is kept, with the nodes the full step drives
         // below zero set to zero (the cavitation it predicts), if the wet film stays positive.
         // Through a change of the cavitation set, or a pressure spike resolved by a node or
