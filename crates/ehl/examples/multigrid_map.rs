@@ -9,9 +9,11 @@
 //! the domain in Hertzian half-widths (default `auto`, the steady solver's choice; `-100,100`
 //! for a wide domain). Options: `ms=…`, `ls=…` (comma lists of the map's M and L), `maxm=M`
 //! (the largest M solved on each grid: the cells above it are skipped, e.g. M ≤ 200 at 65537
-//! nodes), `tol=`, `ftol=` (the tolerances) and `steps=1` (after each grid's table, the Newton
+//! nodes), `tol=`, `ftol=` (the tolerances), `wd=` (the watchdog's largest number of Newton
+//! steps, 0 for none) and `steps=1` (after each grid's table, the Newton
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
-//! shortest trial was kept, and the linear solve's residual reduction). Per cell it prints the Newton steps on the
+//! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
+//! watchdog took K Newton steps after it and kept / dropped them). Per cell it prints the Newton steps on the
 //! finest grid, or the error kind (`nc` not converged, `un` unresolved, `fc` film collapsed,
 //! `dv` diverged); per grid a summary: cells converged, Newton steps and multigrid cycles on
 //! the finest grid, work units (one FFT deflection on the finest grid) and wall time, each
@@ -62,6 +64,9 @@ fn main() {
                 "ls" => ls = list(),
                 "maxm" => max_m = v.parse().expect("number"),
                 "steps" => show_steps = v != "0",
+                "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
+                "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
+                "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
                 "tol" => opts.multigrid.tolerance = v.parse().expect("number"),
                 "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
                 _ => panic!("unknown option {k}"),
@@ -125,8 +130,13 @@ fn main() {
                                 .steps
                                 .iter()
                                 .map(|st| {
+                                    let w = match (st.watchdog_steps, st.watchdog_kept) {
+                                        (0, _) => String::new(),
+                                        (s, true) => format!("+w{s}"),
+                                        (s, false) => format!("-w{s}"),
+                                    };
                                     format!(
-                                        "{}{:.3}/{:.0e}",
+                                        "{}{:.3}/{:.0e}{w}",
                                         if st.merit_rose { "*" } else { "" },
                                         st.step_length,
                                         st.linear_reduction
@@ -136,12 +146,12 @@ fn main() {
                             step_lines.push(format!("M = {m}, L = {l}: {}", trace.join(" ")));
                         }
                         stats.push(Cell {
-                            steps: s.info.iterations as f64,
+                            steps: (s.info.iterations + s.info.watchdog_steps) as f64,
                             cycles: s.info.cycles as f64,
                             work: s.info.work_units,
                             ms: dt * 1e3,
                         });
-                        s.info.iterations.to_string()
+                        (s.info.iterations + s.info.watchdog_steps).to_string()
                     }
                     Err(EhlError::NotConverged { .. }) => "nc".into(),
                     Err(EhlError::Unresolved { .. }) => "un".into(),

@@ -168,6 +168,18 @@ fn coarse_map_converges_wherever_the_grid_resolves() {
     }
 }
 
+/// The hard corner at N = 4097: M = 100, 200, 1000 × L = 15, 25, 30, where the outlet
+/// pressure spike is resolved by a node and the line search alone creeps by steps of ¹⁄₁₆ … ¼
+/// (six of these nine cells stop after 40 Newton steps without the watchdog: `cargo run
+/// --release -p ehl --example multigrid_map -- 4097 wd=0`). Every cell converges and passes
+/// the checks of the map (the solution, and Moes' band where the grid resolves the film).
+#[test]
+fn hard_corner_converges_at_4097() {
+    let (failed, ok) = map(4097, &[100.0, 200.0, 1000.0], &[15.0, 25.0, 30.0]);
+    assert!(failed.is_empty(), "{failed:?}");
+    assert_eq!(ok, 9);
+}
+
 /// Observed order `p = log₂(|f_{N/2} − f_{N/4}| / |f_N − f_{N/2}|)` of a film over a grid
 /// sequence doubling the intervals (Roache 1998).
 fn orders(f: &[f64]) -> Vec<f64> {

@@ -23,7 +23,14 @@
 //! - **Globalisation.** `P ← max(P + t δP, 0)` (held nodes stay at zero), `H₀ ← H₀ + t δH₀`,
 //!   with `t = 1, ½, … ¹⁄₃₂` until the merit (the larger of the relative residual with the
 //!   complementarity violation and the relative load error, `crate::problem::Level::merit`)
-//!   decreases and the film stays positive where the fluid is pressurised.
+//!   decreases and the film stays positive where the fluid is pressurised. Where the line
+//!   search cuts the step, a watchdog (Chamberlain, Powell, Lemaréchal & Pedersen 1982) takes
+//!   the full step and up to [`MultigridOptions::watchdog_steps`] Newton steps from it, and
+//!   keeps them if they reach a lower merit than the line search; next to an outlet pressure
+//!   spike resolved by a node, where the flow coefficient changes by orders of magnitude
+//!   between neighbours, the full step raises the merit although it heads for the solution.
+//!   The watchdog runs on every grid: on the coarse grids of the FMG start it lets the few
+//!   steps allowed there reach their goal.
 //! - **Stopping.** Converged means the relative residual and the load error are below
 //!   [`MultigridOptions::tolerance`] **and** the estimated error of the films users read —
 //!   `H₀`, the central film and the minimum film — is below
@@ -66,7 +73,7 @@ pub struct MultigridOptions {
     pub pre_sweeps: usize,
     /// Relaxation sweeps after the coarse-grid correction ν₂.
     pub post_sweeps: usize,
-    /// Largest number of Newton steps on the finest grid.
+    /// Largest number of Newton steps on the finest grid (the watchdog's not counted).
     pub max_iterations: usize,
     /// Largest number of Newton steps on each coarser grid of the FMG start.
     pub fmg_iterations: usize,
@@ -81,6 +88,9 @@ pub struct MultigridOptions {
     pub krylov_iterations: usize,
     /// Nonlinear relaxation sweeps (relinearised at every sweep) before each Newton step.
     pub nonlinear_sweeps: usize,
+    /// Largest number of Newton steps of the watchdog after a step whose line search cut it
+    /// (0: none).
+    pub watchdog_steps: usize,
     /// Switch κ between Gauss–Seidel and distributive columns (`smoother`).
     pub switch: f64,
     /// Relaxation factor of the Gauss–Seidel columns.
@@ -101,8 +111,9 @@ impl Default for MultigridOptions {
             tolerance: 1e-8,
             film_tolerance: 1e-6,
             linear_tolerance: 0.05,
-            krylov_iterations: 12,
+            krylov_iterations: 24,
             nonlinear_sweeps: 1,
+            watchdog_steps: 5,
             switch: 2.0,
             omega_gs: 1.0,
             omega_ja: 1.0,
@@ -150,6 +161,11 @@ pub struct NewtonStep {
     pub pressurised: usize,
     /// Change of `H₀` over the step.
     pub h0_change: f64,
+    /// Newton steps of the watchdog after this step (where the line search cut it).
+    pub watchdog_steps: usize,
+    /// Whether the watchdog's state was kept (the step's other fields are those of the step
+    /// itself).
+    pub watchdog_kept: bool,
 }
 
 /// What the solver did.
@@ -159,8 +175,10 @@ pub struct SolveInfo {
     pub nodes: usize,
     /// Grids used.
     pub levels: usize,
-    /// Newton steps on the finest grid (the FMG start not counted).
+    /// Newton steps on the finest grid (the FMG start and the watchdog's steps not counted).
     pub iterations: usize,
+    /// Newton steps of the watchdog on the finest grid, kept or not.
+    pub watchdog_steps: usize,
     /// Multigrid cycles (FGMRES iterations) on the finest grid.
     pub cycles: usize,
     /// Work in units of one deflection (FFT product) on the finest grid, FMG start included.
@@ -213,6 +231,17 @@ impl FmgStart {
     }
 }
 
+/// What a watchdog did.
+#[derive(Debug, Clone, Copy, Default)]
+struct Watchdog {
+    /// Newton steps taken.
+    steps: usize,
+    /// Multigrid cycles of their linear solves.
+    cycles: usize,
+    /// Whether its state was kept.
+    kept: bool,
+}
+
 /// How a solve on one grid stops.
 #[derive(Debug, Clone, Copy)]
 struct Stop {
@@ -232,6 +261,7 @@ struct Outcome {
     residual: f64,
     load_error: f64,
     film_error: f64,
+    watchdog_steps: usize,
     history: Vec<f64>,
     steps: Vec<NewtonStep>,
     converged: bool,
@@ -251,6 +281,8 @@ pub(crate) struct Hierarchy {
     /// Scratch of the relaxation.
     scratch: Vec<f64>,
     p_save: Vec<f64>,
+    h0_save: f64,
+    p_ls: Vec<f64>,
     /// The last line search: the step length kept and whether the merit rose.
     last_step: (f64, bool),
 }
@@ -319,6 +351,8 @@ impl Hierarchy {
             load_weight: 1.0,
             scratch: vec![0.0; nodes],
             p_save: vec![0.0; nodes],
+            h0_save: 0.0,
+            p_ls: vec![0.0; nodes],
             last_step: (0.0, false),
         })
     }
@@ -518,6 +552,7 @@ impl Hierarchy {
             nodes: self.nodes(),
             levels: self.levels.len(),
             iterations: out.iterations,
+            watchdog_steps: out.watchdog_steps,
             cycles: out.cycles,
             work_units: self.work_units(),
             convergence_factor: match (out.history.first(), out.history.last()) {
@@ -581,7 +616,6 @@ impl Hierarchy {
         stop: &Stop,
     ) -> Outcome {
         let cp = opts.cycle_params();
-        let n = self.levels[k].n;
         let mut out = Outcome::default();
         self.levels[k].update(c, fluid);
         let mut films = film_triple(&self.levels[k]);
@@ -592,39 +626,8 @@ impl Hierarchy {
         for it in 0..stop.max_iter {
             self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
             self.extend_free_boundaries(k, c, fluid);
-            // Linearisation and the linear system A z = r.
-            self.set_held(k, c);
-            linear::prepare(&mut self.levels, &mut self.lins, k, c, fluid, &cp);
-            let lv = &self.levels[k];
-            let held = &self.lins[k].lin.held;
-            let active = held.iter().filter(|h| !**h).count().max(1) as f64;
-            self.rhs[0] = 0.0;
-            self.rhs[n - 1] = 0.0;
-            self.weights[0] = 0.0;
-            self.weights[n - 1] = 0.0;
-            for (i, h) in held.iter().enumerate().take(n - 1).skip(1) {
-                (self.rhs[i], self.weights[i]) = if *h {
-                    (0.0, 0.0)
-                } else {
-                    let s = lv.term_scale(i, c).max(1e-300);
-                    (lv.residual_at(i, c), 1.0 / (s * active.sqrt()))
-                };
-            }
-            self.rhs[n] = lv.load_target - lv.load();
-            let wl = 1.0 / lv.load_target.abs().max(1e-300);
-            self.load_weight = wl;
-            let rep = linear::solve(
-                &mut self.levels,
-                &mut self.lins,
-                &mut self.krylov,
-                k,
-                c,
-                &cp,
-                &self.rhs[..n + 1],
-                &mut self.z[..n + 1],
-                (&self.weights[..n], wl),
-                opts.linear_tolerance,
-            );
+            let merit0 = self.levels[k].merit(c);
+            let rep = self.newton_direction(k, c, fluid, &cp, opts);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
@@ -635,15 +638,34 @@ impl Hierarchy {
                 // cavitation the step predicts) and the next step is taken from there.
                 accepted = true;
             }
-            let lv = &self.levels[k];
-            let (r, l) = lv.measure(c);
-            (out.residual, out.load_error) = (r, l);
-            out.history.push(r);
             let (step_length, merit_rose) = if accepted {
                 self.last_step
             } else {
                 (0.0, true)
             };
+            let held_count = self.lins[k].lin.held.iter().filter(|h| **h).count();
+            // Where the line search cut the step, the watchdog.
+            let (watchdog_steps, watchdog_kept) = if step_length < 1.0 {
+                let w = self.watchdog(
+                    k,
+                    c,
+                    fluid,
+                    (&cp, opts),
+                    stop.tolerance,
+                    merit0,
+                    opts.watchdog_steps,
+                );
+                out.cycles += w.cycles;
+                (w.steps, w.kept)
+            } else {
+                (0, false)
+            };
+            accepted |= watchdog_kept;
+            out.watchdog_steps += watchdog_steps;
+            let lv = &self.levels[k];
+            let (r, l) = lv.measure(c);
+            (out.residual, out.load_error) = (r, l);
+            out.history.push(r);
             out.steps.push(NewtonStep {
                 residual: r,
                 load_error: l,
@@ -651,9 +673,11 @@ impl Hierarchy {
                 merit_rose,
                 krylov_iterations: rep.iterations,
                 linear_reduction: rep.reduction,
-                held: self.lins[k].lin.held.iter().filter(|h| **h).count(),
+                held: held_count,
                 pressurised: lv.p.iter().filter(|p| **p > 0.0).count(),
                 h0_change: lv.h0 - h0_before,
+                watchdog_steps,
+                watchdog_kept,
             });
             if !accepted || !r.is_finite() || !lv.h0.is_finite() {
                 break;
@@ -693,6 +717,120 @@ impl Hierarchy {
             }
         }
         out
+    }
+
+    /// The Newton correction `self.z` of grid `k` at its current state (held set,
+    /// linearisation, row weights and the multigrid-preconditioned linear solve).
+    fn newton_direction(
+        &mut self,
+        k: usize,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+        cp: &CycleParams,
+        opts: &MultigridOptions,
+    ) -> linear::LinearReport {
+        let n = self.levels[k].n;
+        self.set_held(k, c);
+        linear::prepare(&mut self.levels, &mut self.lins, k, c, fluid, cp);
+        let lv = &self.levels[k];
+        let held = &self.lins[k].lin.held;
+        let active = held.iter().filter(|h| !**h).count().max(1) as f64;
+        self.rhs[0] = 0.0;
+        self.rhs[n - 1] = 0.0;
+        self.weights[0] = 0.0;
+        self.weights[n - 1] = 0.0;
+        for (i, h) in held.iter().enumerate().take(n - 1).skip(1) {
+            (self.rhs[i], self.weights[i]) = if *h {
+                (0.0, 0.0)
+            } else {
+                let s = lv.term_scale(i, c).max(1e-300);
+                (lv.residual_at(i, c), 1.0 / (s * active.sqrt()))
+            };
+        }
+        self.rhs[n] = lv.load_target - lv.load();
+        let wl = 1.0 / lv.load_target.abs().max(1e-300);
+        self.load_weight = wl;
+        linear::solve(
+            &mut self.levels,
+            &mut self.lins,
+            &mut self.krylov,
+            k,
+            c,
+            cp,
+            &self.rhs[..n + 1],
+            &mut self.z[..n + 1],
+            (&self.weights[..n], wl),
+            opts.linear_tolerance,
+        )
+    }
+
+    /// The watchdog (Chamberlain, Powell, Lemaréchal & Pedersen, "The watchdog technique for
+    /// forcing convergence in algorithms for constrained optimization", *Math. Programming
+    /// Study* 16, 1982, pp. 1–17) after a Newton step whose line search cut the step: from the
+    /// state before that step (`self.p_save`, `self.h0_save`, direction `self.z`) the full
+    /// step is taken, then up to `steps` Newton steps with the line search, and the state is
+    /// kept as soon as its merit ([`Level::merit`]) is below both `merit0`, the merit before
+    /// the step, and the merit the line search reached; otherwise the line search's state is
+    /// restored.
+    ///
+    /// Next to an outlet pressure spike resolved by a node or two the flow coefficient changes
+    /// by many orders of magnitude between neighbours and the Newton model of the full step is
+    /// poor for the merit although it points where the solution lies: the merit of the full
+    /// step rises (tens of times) while the next Newton steps from it converge fast, whereas
+    /// the line search creeps there by steps of ¹⁄₁₆ … ¼.
+    #[allow(clippy::too_many_arguments)]
+    fn watchdog(
+        &mut self,
+        k: usize,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+        (cp, opts): (&CycleParams, &MultigridOptions),
+        tolerance: f64,
+        merit0: f64,
+        steps: usize,
+    ) -> Watchdog {
+        let mut w = Watchdog::default();
+        if steps == 0 {
+            return w;
+        }
+        let lv = &mut self.levels[k];
+        let n = lv.n;
+        let merit_ls = lv.merit(c);
+        self.p_ls[..n].copy_from_slice(&lv.p);
+        let h0_ls = lv.h0;
+        let held = &self.lins[k].lin.held;
+        for (i, h) in held.iter().enumerate().take(n - 1).skip(1) {
+            lv.p[i] = if *h {
+                self.p_save[i]
+            } else {
+                (self.p_save[i] + self.z[i]).max(0.0)
+            };
+        }
+        lv.h0 = self.h0_save + self.z[n];
+        lv.update(c, fluid);
+        let target = merit_ls.min(merit0);
+        if lv.min_wet_film() > 0.0
+            && lv.load() >= LEAST_LOAD * lv.load_target
+            && lv.merit(c).is_finite()
+        {
+            for _ in 0..steps {
+                let rep = self.newton_direction(k, c, fluid, cp, opts);
+                w.cycles += rep.iterations;
+                w.steps += 1;
+                if !self.line_search(k, c, fluid, tolerance) {
+                    break;
+                }
+                if self.levels[k].merit(c) < target {
+                    w.kept = true;
+                    return w;
+                }
+            }
+        }
+        let lv = &mut self.levels[k];
+        lv.p.copy_from_slice(&self.p_ls[..n]);
+        lv.h0 = h0_ls;
+        lv.update(c, fluid);
+        w
     }
 
     /// The held set of grid `k` (cavitated nodes whose equation does not ask for pressure).
@@ -778,6 +916,7 @@ impl Hierarchy {
         let p_save = &mut self.p_save[..n];
         p_save.copy_from_slice(&lv.p);
         let h0_save = lv.h0;
+        self.h0_save = h0_save;
         let film0 = lv.min_wet_film();
         let mut t = 1.0;
         for _ in 0..6 {
