@@ -7,67 +7,69 @@
 //! each step `i`, the row exchanged with `i` and the `w` multipliers; a solve replays the same
 //! operations on the right-hand side and back-substitutes with U (Golub & Van Loan, *Matrix
 //! Computations*, 4th ed., §4.3.5). Factoring costs `O(m w²)`, a solve `O(m w)`; nothing is
-//! allocated after construction.
+//! allocated after construction. The half-bandwidth is a compile-time constant, so that the
+//! loops of a solve have fixed lengths.
 
-/// A banded matrix and, once factored, its LU factors.
-pub(crate) struct BandLu {
-    w: usize,
+/// A banded matrix of half-bandwidth `W` and, once factored, its LU factors.
+pub(crate) struct BandLu<const W: usize> {
     m: usize,
     a: Vec<f64>,
+    /// The `W` multipliers of each elimination step (zero beyond the last row).
     mult: Vec<f64>,
+    /// `1/U_ii`.
+    inv_diag: Vec<f64>,
     piv: Vec<usize>,
+    /// The right-hand side of a solve, with `2W` trailing zeros so that every row of the
+    /// back-substitution reads a full window.
+    x: Vec<f64>,
 }
 
-impl BandLu {
-    /// Storage for up to `m_max` rows of half-bandwidth `w`.
-    pub fn new(m_max: usize, w: usize) -> Self {
-        Self {
-            w,
-            m: 0,
-            a: vec![0.0; m_max * (3 * w + 1)],
-            mult: vec![0.0; m_max * w],
-            piv: vec![0; m_max],
-        }
-    }
+impl<const W: usize> BandLu<W> {
+    /// Row width of the storage, `3W + 1`.
+    const WIDTH: usize = 3 * W + 1;
 
-    /// Row width of the storage, `3w + 1`.
-    #[inline]
-    pub fn width(&self) -> usize {
-        3 * self.w + 1
+    /// Storage for up to `m_max` rows.
+    pub fn new(m_max: usize) -> Self {
+        Self {
+            m: 0,
+            a: vec![0.0; m_max * Self::WIDTH],
+            mult: vec![0.0; m_max * W],
+            inv_diag: vec![0.0; m_max],
+            piv: vec![0; m_max],
+            x: vec![0.0; m_max + 2 * W],
+        }
     }
 
     /// Clears the matrix for `m` rows.
     pub fn reset(&mut self, m: usize) {
-        assert!(m * self.width() <= self.a.len());
+        assert!(m * Self::WIDTH <= self.a.len());
         self.m = m;
-        let len = m * self.width();
+        let len = m * Self::WIDTH;
         self.a[..len].fill(0.0);
     }
 
-    /// Sets entry `(r, c)`, `|c − r| ≤ w`.
+    /// Sets entry `(r, c)`, `|c − r| ≤ W`.
     #[inline]
     pub fn set(&mut self, r: usize, c: usize, v: f64) {
-        debug_assert!(c + self.w >= r && c <= r + self.w);
-        let wd = self.width();
-        self.a[r * wd + c + self.w - r] = v;
+        debug_assert!(c + W >= r && c <= r + W);
+        self.a[r * Self::WIDTH + c + W - r] = v;
     }
 
     /// Entry `(r, c)` as stored (before factoring: the matrix).
     #[cfg(test)]
     pub fn get(&self, r: usize, c: usize) -> f64 {
-        let wd = self.width();
-        self.a[r * wd + c + self.w - r]
+        self.a[r * Self::WIDTH + c + W - r]
     }
 
     /// Factors in place; false if a pivot vanishes or is not finite.
     pub fn factor(&mut self) -> bool {
-        let (w, m, wd) = (self.w, self.m, self.width());
+        let (m, wd) = (self.m, Self::WIDTH);
         for i in 0..m {
-            let last = (i + w).min(m - 1);
+            let last = (i + W).min(m - 1);
             let mut piv = i;
-            let mut best = self.a[i * wd + w].abs();
+            let mut best = self.a[i * wd + W].abs();
             for r in i + 1..=last {
-                let v = self.a[r * wd + w + i - r].abs();
+                let v = self.a[r * wd + W + i - r].abs();
                 if v > best {
                     best = v;
                     piv = r;
@@ -77,21 +79,24 @@ impl BandLu {
                 return false;
             }
             self.piv[i] = piv;
-            let ncol = (i + 2 * w).min(m - 1) - i + 1;
+            let ncol = (i + 2 * W).min(m - 1) - i + 1;
             if piv != i {
                 let (top, bottom) = self.a.split_at_mut(piv * wd);
-                let ra = &mut top[i * wd + w..i * wd + w + ncol];
-                let o = w + i - piv;
+                let ra = &mut top[i * wd + W..i * wd + W + ncol];
+                let o = W + i - piv;
                 ra.swap_with_slice(&mut bottom[o..o + ncol]);
             }
             let (top, bottom) = self.a.split_at_mut((i + 1) * wd);
-            let prow = &top[i * wd + w..i * wd + w + ncol];
+            let prow = &top[i * wd + W..i * wd + W + ncol];
             let d = prow[0];
+            self.inv_diag[i] = 1.0 / d;
+            let mult = &mut self.mult[i * W..(i + 1) * W];
+            mult.fill(0.0);
             for r in i + 1..=last {
-                let o = (r - i - 1) * wd + w + i - r;
+                let o = (r - i - 1) * wd + W + i - r;
                 let row = &mut bottom[o..o + ncol];
                 let f = row[0] / d;
-                self.mult[i * w + (r - i - 1)] = f;
+                mult[r - i - 1] = f;
                 if f != 0.0 {
                     row[0] = 0.0;
                     for (x, y) in row[1..].iter_mut().zip(&prow[1..]) {
@@ -103,32 +108,41 @@ impl BandLu {
         true
     }
 
-    /// Solves `A x = b` in place with the factors.
-    pub fn solve(&self, b: &mut [f64]) {
-        let (w, m, wd) = (self.w, self.m, self.width());
-        for i in 0..m {
-            let piv = self.piv[i];
+    /// Solves `A x = b` in place with the factors (`b` at least `m` long; its first `m`
+    /// entries are used).
+    pub fn solve(&mut self, b: &mut [f64]) {
+        let (m, wd) = (self.m, Self::WIDTH);
+        let x = &mut self.x[..m + 2 * W];
+        x[..m].copy_from_slice(&b[..m]);
+        x[m..].fill(0.0);
+        // Row exchanges and multipliers (the multipliers past the last row are zero, and so
+        // is the padding they touch).
+        for (i, (&piv, mult)) in self.piv[..m]
+            .iter()
+            .zip(self.mult.chunks_exact(W))
+            .enumerate()
+        {
             if piv != i {
-                b.swap(i, piv);
+                x.swap(i, piv);
             }
-            let bi = b[i];
-            if bi != 0.0 {
-                let last = (i + w).min(m - 1);
-                let mult = &self.mult[i * w..i * w + (last - i)];
-                for (br, f) in b[i + 1..=last].iter_mut().zip(mult) {
-                    *br -= f * bi;
-                }
+            let xi = x[i];
+            let tail = &mut x[i + 1..i + 1 + W];
+            for k in 0..W {
+                tail[k] -= mult[k] * xi;
             }
         }
+        // Back-substitution with U (row i: columns i … i + 2W; the entries past the last
+        // column are zero and meet the zero padding).
         for i in (0..m).rev() {
-            let ncol = (i + 2 * w).min(m - 1) - i + 1;
-            let row = &self.a[i * wd + w..i * wd + w + ncol];
-            let mut s = b[i];
-            for (k, a) in row.iter().enumerate().skip(1) {
-                s -= a * b[i + k];
+            let row = &self.a[i * wd + W..i * wd + 3 * W + 1];
+            let win = &x[i..i + 2 * W + 1];
+            let mut s = win[0];
+            for k in 1..=2 * W {
+                s -= row[k] * win[k];
             }
-            b[i] = s / row[0];
+            x[i] = s * self.inv_diag[i];
         }
+        b[..m].copy_from_slice(&x[..m]);
     }
 }
 
@@ -155,7 +169,7 @@ mod tests {
                 1.0 / (1.0 + (o * o) as f64) * if (r + c).is_multiple_of(2) { 1.0 } else { -1.3 }
             }
         };
-        let mut lu = BandLu::new(m, w);
+        let mut lu = BandLu::<3>::new(m);
         lu.reset(m);
         for r in 0..m {
             for c in r.saturating_sub(w)..=(r + w).min(m - 1) {

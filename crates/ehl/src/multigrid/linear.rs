@@ -11,7 +11,9 @@
 //!    and the load residual, a scalar, passed on as it is;
 //! 3. γ cycles on the coarser grid from zero; on the coarsest grid the bordered system is
 //!    solved exactly (dense LU, [`crate::newton::DenseJacobian`]), which is where the film
-//!    constant is found;
+//!    constant is found. The coarsest grid of a solve is the first that resolves the Hertz
+//!    zone (`super::COARSEST_SPACING`): a correction from a grid on which the contact is a
+//!    node or two does not reduce the fine error, and the cycles would only converge slowly;
 //! 4. the correction interpolated linearly to the pressurised fine nodes, `δH₀` added as it is;
 //! 5. ν₂ sweeps.
 //!
@@ -87,7 +89,8 @@ pub(crate) struct CycleParams {
     pub switch: f64,
 }
 
-/// Prepares the linear operators of levels `0 ..= k` for a Newton step on level `k`, whose
+/// Prepares the linear operators of levels `0 ..= k` (`levels[0]` the coarsest grid of the
+/// solve, which has a dense Jacobian) for a Newton step on level `k`, whose
 /// state (fields and held set in `lins[k].lin`) is current: the coarse states are sampled from
 /// the finer ones, linearised and factored. Returns false if the coarsest factorisation fails.
 pub(crate) fn prepare(
@@ -117,7 +120,11 @@ pub(crate) fn prepare(
         }
         let lv = &levels[j];
         let ll = &mut lins[j];
-        if let Some(dense) = ll.dense.as_mut() {
+        if j == 0 {
+            let dense = ll
+                .dense
+                .as_mut()
+                .expect("the coarsest grid of a solve has a dense Jacobian");
             dense.assemble(&ll.lin, lv.dx, c.elastic);
             dense.factor();
         } else {
@@ -218,7 +225,7 @@ fn cycle(
     c: &Coefficients,
     cp: &CycleParams,
 ) {
-    if lins[k].dense.is_some() {
+    if k == 0 {
         let ll = &mut lins[k];
         let n = levels[k].n;
         let m = n - 1;
@@ -253,7 +260,7 @@ fn cycle(
     }
     for _ in 0..cp.gamma {
         cycle(levels, lins, k - 1, c, cp);
-        if lins[k - 1].dense.is_some() {
+        if k == 1 {
             break;
         }
     }

@@ -58,7 +58,9 @@ pub enum CycleKind {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct MultigridOptions {
-    /// Number of grids; `None` chooses a coarsest grid of about 33 nodes.
+    /// Number of grids; `None` chooses a coarsest grid of about 33 nodes. The linear solves
+    /// stop at the first of them whose spacing resolves the Hertz zone ([`COARSEST_SPACING`]
+    /// half-widths; at most 129 nodes, solved by dense LU).
     pub levels: Option<usize>,
     /// V- or W-cycles.
     pub cycle: CycleKind,
@@ -222,6 +224,8 @@ pub(crate) struct Hierarchy {
     /// Scratch of the relaxation.
     scratch: Vec<f64>,
     p_save: Vec<f64>,
+    /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
+    coarsest: usize,
 }
 
 impl std::fmt::Debug for Hierarchy {
@@ -231,6 +235,32 @@ impl std::fmt::Debug for Hierarchy {
             .field("levels", &self.levels.len())
             .finish()
     }
+}
+
+/// The largest spacing (Hertzian half-widths) of the coarsest grid of the linear multigrid:
+/// the coarse grids serve the correction of the contact's own error, which a grid with fewer
+/// than about two intervals per half-width cannot represent (on the paper's cam histories,
+/// flooded, stopping at a 33-node grid instead takes 2.5 times the cycles per time level). On
+/// a wide (flooded) domain the linear solves stop at the first grid this fine.
+pub const COARSEST_SPACING: f64 = 0.5;
+
+/// The most nodes of a coarsest grid, solved by dense LU (`O(n³)`).
+const DENSE_MAX_NODES: usize = 129;
+
+/// The coarsest grid of the linear solves: the first whose spacing is at most
+/// [`COARSEST_SPACING`], but none with more than [`DENSE_MAX_NODES`] nodes (unless it is the
+/// coarsest of the hierarchy).
+fn coarsest_linear_level(levels: &[Level]) -> usize {
+    levels
+        .iter()
+        .position(|l| l.dx <= COARSEST_SPACING)
+        .unwrap_or(levels.len() - 1)
+        .min(
+            levels
+                .iter()
+                .rposition(|l| l.n <= DENSE_MAX_NODES)
+                .unwrap_or(0),
+        )
 }
 
 /// The least load, as a fraction of the target, of a state a step may lead to.
@@ -276,8 +306,12 @@ impl Hierarchy {
         let lins = levels
             .iter()
             .enumerate()
-            .map(|(k, l)| LinearLevel::new(l.n, l.dx, k == 0, (l.dx / dx_ref).powi(2)))
+            .map(|(k, l)| {
+                let dense = k == 0 || l.n <= DENSE_MAX_NODES;
+                LinearLevel::new(l.n, l.dx, dense, (l.dx / dx_ref).powi(2))
+            })
             .collect();
+        let coarsest = coarsest_linear_level(&levels);
         Ok(Self {
             levels,
             lins,
@@ -288,6 +322,7 @@ impl Hierarchy {
             load_weight: 1.0,
             scratch: vec![0.0; nodes],
             p_save: vec![0.0; nodes],
+            coarsest,
         })
     }
 
@@ -298,6 +333,7 @@ impl Hierarchy {
             l.set_domain(xa, xb);
             ll.smoother.set_dx(l.dx);
         }
+        self.coarsest = coarsest_linear_level(&self.levels);
     }
 
     /// Finest-grid nodes.
@@ -561,7 +597,16 @@ impl Hierarchy {
             self.extend_free_boundaries(k, c, fluid);
             // Linearisation and the linear system A z = r.
             self.set_held(k, c);
-            linear::prepare(&mut self.levels, &mut self.lins, k, c, fluid, &cp);
+            // The linear solves run over grids `c0 ..= k`.
+            let c0 = self.coarsest.min(k);
+            linear::prepare(
+                &mut self.levels[c0..],
+                &mut self.lins[c0..],
+                k - c0,
+                c,
+                fluid,
+                &cp,
+            );
             let lv = &self.levels[k];
             let held = &self.lins[k].lin.held;
             let active = held.iter().filter(|h| !**h).count().max(1) as f64;
@@ -581,10 +626,10 @@ impl Hierarchy {
             let wl = 1.0 / lv.load_target.abs().max(1e-300);
             self.load_weight = wl;
             let rep = linear::solve(
-                &mut self.levels,
-                &mut self.lins,
+                &mut self.levels[c0..],
+                &mut self.lins[c0..],
                 &mut self.krylov,
-                k,
+                k - c0,
                 c,
                 &cp,
                 &self.rhs[..n + 1],

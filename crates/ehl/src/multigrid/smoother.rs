@@ -32,7 +32,7 @@ pub(crate) const HALF_BAND: usize = 3;
 
 /// The factored banded relaxation system of one level.
 pub(crate) struct Smoother {
-    band: BandLu,
+    band: BandLu<HALF_BAND>,
     /// Whether column `j` is Jacobi-distributive.
     jd: Vec<bool>,
     /// Interior nodes that are held.
@@ -47,7 +47,7 @@ impl Smoother {
     /// Buffers for a grid of `n` nodes and spacing `dx`.
     pub fn new(n: usize, dx: f64) -> Self {
         Self {
-            band: BandLu::new(n.saturating_sub(2).max(1), HALF_BAND),
+            band: BandLu::new(n.saturating_sub(2).max(1)),
             jd: vec![false; n],
             held: vec![true; n],
             kpi: (0..HALF_BAND + 4)
@@ -139,7 +139,14 @@ impl Smoother {
 
     /// One sweep: `dv ← dv + T(ω ∘ y)` with `(J T)_w y = res` (`res` and `dv` of length n, the
     /// interior used; `y` a scratch of length n).
-    pub fn sweep(&self, res: &[f64], y: &mut [f64], dv: &mut [f64], omega_gs: f64, omega_ja: f64) {
+    pub fn sweep(
+        &mut self,
+        res: &[f64],
+        y: &mut [f64],
+        dv: &mut [f64],
+        omega_gs: f64,
+        omega_ja: f64,
+    ) {
         if !self.ready {
             return;
         }

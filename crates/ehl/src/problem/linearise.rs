@@ -180,18 +180,33 @@ impl Linearisation {
         }
         out[0] = 0.0;
         out[n - 1] = 0.0;
-        for i in 1..n - 1 {
+        // The rows next to the ends, whose stencil reaches past them.
+        let edge = |i: usize| -> f64 {
+            let (loc, g) = (&self.loc[i], &self.g[i]);
+            let mut s = 0.0;
+            for o in 0..5 {
+                let m = i as isize + o as isize - 2;
+                if (0..n as isize).contains(&m) {
+                    let m = m as usize;
+                    s += loc[o] * v[m] + g[o] * self.dh[m];
+                }
+            }
+            s
+        };
+        for i in [1, n - 2] {
+            if i >= 1 && i < n - 1 {
+                out[i] = if self.held[i] { v[i] } else { edge(i) };
+            }
+        }
+        for i in 2..n.saturating_sub(2) {
             out[i] = if self.held[i] {
                 v[i]
             } else {
                 let (loc, g) = (&self.loc[i], &self.g[i]);
+                let (vw, dw) = (&v[i - 2..i + 3], &self.dh[i - 2..i + 3]);
                 let mut s = 0.0;
                 for o in 0..5 {
-                    let m = i as isize + o as isize - 2;
-                    if (0..n as isize).contains(&m) {
-                        let m = m as usize;
-                        s += loc[o] * v[m] + g[o] * self.dh[m];
-                    }
+                    s += loc[o] * vw[o] + g[o] * dw[o];
                 }
                 s
             };
