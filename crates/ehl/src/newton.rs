@@ -44,6 +44,11 @@ pub(crate) struct DenseJacobian {
     jac: Vec<f64>,
     kpi: Vec<f64>,
     kpi_dx: f64,
+    /// `kext[t] = kpi[|t − (n + 1)|]`: the kernel by signed offset, so that a column of the
+    /// elastic part is a contiguous product.
+    kext: Vec<f64>,
+    /// `g_{i,o}` by offset: `gt[o·n + i]` (zero on held rows).
+    gt: Vec<f64>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     mem: MemBuffer,
@@ -65,6 +70,8 @@ impl DenseJacobian {
             jac: vec![0.0; m * m],
             kpi: vec![0.0; n + 2],
             kpi_dx: f64::NAN,
+            kext: vec![0.0; 2 * n + 3],
+            gt: vec![0.0; 5 * n],
             perm: vec![0; m],
             perm_inv: vec![0; m],
             mem: MemBuffer::new(req),
@@ -82,20 +89,43 @@ impl DenseJacobian {
     /// `P_j`, column `m − 1` is H₀; rows the same with the load row last.
     pub fn assemble(&mut self, lin: &Linearisation, dx: f64, elastic: bool) {
         let (n, m) = (self.n, self.m);
+        let centre = n + 1;
         if self.kpi_dx != dx {
             for (k, v) in self.kpi.iter_mut().enumerate() {
                 *v = crate::elastic::kernel(k as i64, dx) / PI;
             }
+            for (t, v) in self.kext.iter_mut().enumerate() {
+                *v = self.kpi[t.abs_diff(centre)];
+            }
             self.kpi_dx = dx;
+        }
+        for o in 0..5 {
+            for i in 0..n {
+                self.gt[o * n + i] = if lin.held[i] { 0.0 } else { lin.g[i][o] };
+            }
         }
         for j in 1..n - 1 {
             let col = &mut self.jac[(j - 1) * m..j * m];
-            for i in 1..n - 1 {
-                col[i - 1] = if lin.held[i] {
-                    if i == j { 1.0 } else { 0.0 }
-                } else {
-                    lin.entry(i, j, &self.kpi, elastic)
-                };
+            // The elastic part, −Σ_o g_{i,o} K_{i+o−2−j}/π, one offset at a time over the rows.
+            col.fill(0.0);
+            if elastic {
+                for o in 0..5 {
+                    let g = &self.gt[o * n + 1..o * n + n - 1];
+                    let start = 1 + o + centre - 2 - j;
+                    let k = &self.kext[start..start + n - 2];
+                    for ((cv, gv), kv) in col[..n - 2].iter_mut().zip(g).zip(k) {
+                        *cv -= gv * kv;
+                    }
+                }
+            }
+            // The local part, and the identity rows of the held nodes.
+            for i in j.saturating_sub(2).max(1)..=(j + 2).min(n - 2) {
+                if !lin.held[i] {
+                    col[i - 1] += lin.loc[i][j + 2 - i];
+                }
+            }
+            if lin.held[j] {
+                col[j - 1] = 1.0;
             }
             col[m - 1] = dx;
             if lin.rough {
