@@ -215,7 +215,8 @@ pub struct TransientOptions {
     pub elasticity: Elasticity,
     /// Per-level solver.
     pub solver: Solver,
-    /// Multigrid options (also the tolerances of the Newton solver).
+    /// Multigrid options (also the tolerances of the Newton solver); default
+    /// [`MultigridOptions::transient`].
     pub multigrid: MultigridOptions,
     /// Largest relative change of the load, the radius or the Hertzian half-width over one
     /// internal sub-step: a time level whose conditions change more than this from the
@@ -246,7 +247,7 @@ impl Default for TransientOptions {
             wedge: WedgeOrder::Second,
             elasticity: Elasticity::Elastic,
             solver: Solver::Multigrid,
-            multigrid: MultigridOptions::default(),
+            multigrid: MultigridOptions::transient(),
             max_substep_change: 0.1,
             start: Start::Steady,
             profiles_at: Vec::new(),

@@ -360,9 +360,10 @@ fn elastic_piezoviscous_pure_squeeze() {
 
 /// The Newton–multigrid solver per level (default) and dense Newton per level solve the same
 /// discrete equations at every level of the reversal history: their films agree to what the
-/// tolerances allow (measured: max relative difference 2.0e-7 in h_min and h_c over the 101
-/// levels at N = 257; tolerance 1e-4), and the multigrid takes at most 4 Newton steps and 8
-/// cycles per level after the start (measured: 2–4 steps, 2.67 on average; 2–5 cycles).
+/// tolerances allow (measured: max relative difference 1.2e-6 in h_min and 1.5e-6 in h_c over
+/// the 101 levels at N = 257; tolerance 1e-4), and the multigrid takes at most 5 Newton steps
+/// and 8 cycles per level after the start (measured with the transient options, no nonlinear
+/// sweep: 2–5 steps, 3.35 on average; 2–5 cycles, 3.69 on average).
 #[test]
 fn multigrid_steps_agree_with_newton_steps() {
     let mg = reversal_with(100, 257, Solver::Multigrid);
@@ -387,6 +388,6 @@ fn multigrid_steps_agree_with_newton_steps() {
         mean(&cycles)
     );
     assert!(dmin < 1e-4 && dc < 1e-4, "{dmin:.2e} {dc:.2e}");
-    assert!(steps.iter().all(|&c| c <= 4), "{steps:?}");
+    assert!(steps.iter().all(|&c| c <= 5), "{steps:?}");
     assert!(cycles.iter().all(|&c| c <= 8), "{cycles:?}");
 }
