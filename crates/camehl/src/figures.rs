@@ -37,7 +37,7 @@ pub struct Args {
     /// Cam-angle step of the cycle runs, degrees (default 0.25).
     #[arg(long)]
     pub step_deg: Option<f64>,
-    /// Grid nodes of the EHL problem (default 129).
+    /// Grid nodes of the EHL problem (default 513).
     #[arg(long)]
     pub nodes: Option<usize>,
     /// Paper-axis angles (deg) of the pressure/film snapshots.

@@ -123,7 +123,7 @@ pub enum MethodName {
 pub struct RawNumerics {
     /// Cam angle step, degrees (default 0.25; `--step-deg` overrides).
     pub step_deg: Option<f64>,
-    /// Grid nodes (default 129; `--nodes` overrides).
+    /// Grid nodes (default 513; `--nodes` overrides).
     pub nodes: Option<usize>,
     /// Fixed domain start in Hertzian half-widths of each angle, in [-200, -1] (given with
     /// `domain_max_half_widths`; neither: each level's flooded domain).

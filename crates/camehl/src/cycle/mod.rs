@@ -74,7 +74,7 @@ pub struct Args {
     /// Cam-angle step, degrees (overrides `[numerics] step_deg`; default 0.25).
     #[arg(long)]
     pub step_deg: Option<f64>,
-    /// Grid nodes of the EHL problem (overrides `[numerics] nodes`; default 129).
+    /// Grid nodes of the EHL problem (overrides `[numerics] nodes`; default 513).
     #[arg(long)]
     pub nodes: Option<usize>,
     /// Paper-axis angles (deg, nose at 90) of the profile files and snapshots.
