@@ -107,16 +107,20 @@ impl DenseJacobian {
         for j in 1..n - 1 {
             let col = &mut self.jac[(j - 1) * m..j * m];
             // The elastic part, −Σ_o g_{i,o} K_{i+o−2−j}/π, one offset at a time over the rows.
-            col.fill(0.0);
             if elastic {
-                for o in 0..5 {
-                    let g = &self.gt[o * n + 1..o * n + n - 1];
-                    let start = 1 + o + centre - 2 - j;
-                    let k = &self.kext[start..start + n - 2];
-                    for ((cv, gv), kv) in col[..n - 2].iter_mut().zip(g).zip(k) {
-                        *cv -= gv * kv;
-                    }
+                let start = centre - 1 - j;
+                let k = &self.kext[start..start + n + 2];
+                let g = |o: usize| &self.gt[o * n + 1..o * n + n - 1];
+                let (g0, g1, g2, g3, g4) = (g(0), g(1), g(2), g(3), g(4));
+                for (r, cv) in col[..n - 2].iter_mut().enumerate() {
+                    *cv = -(g0[r] * k[r]
+                        + g1[r] * k[r + 1]
+                        + g2[r] * k[r + 2]
+                        + g3[r] * k[r + 3]
+                        + g4[r] * k[r + 4]);
                 }
+            } else {
+                col[..n - 2].fill(0.0);
             }
             // The local part, and the identity rows of the held nodes.
             for i in j.saturating_sub(2).max(1)..=(j + 2).min(n - 2) {
