@@ -41,7 +41,7 @@
 
 use crate::contact::LineContact;
 use crate::derived::{FilmSummary, summarize};
-use crate::elastic::Elasticity;
+use crate::elastic::{Deflection, Elasticity, fft::FftDeflection};
 use crate::error::EhlError;
 use crate::fluid::Fluid;
 use crate::lubricant::Lubricant;
@@ -421,8 +421,76 @@ struct History {
     t: f64,
 }
 
+/// The deflection of a past level's pressure beyond that level's grid: on its own spacing,
+/// the grid extended with zero pressure over the points asked for, by one FFT product (the
+/// direct sum over the nodes at each point outside costs O(N) a point).
+struct FarField {
+    deflection: FftDeflection,
+    /// Pressure (Hertzian units of the past level) on the extended grid, zero-padded.
+    p: Vec<f64>,
+    /// Its deflection (m) on the extended grid.
+    v: Vec<f64>,
+}
+
+impl FarField {
+    /// Room for an extended grid of `cap` nodes.
+    fn new(cap: usize) -> Self {
+        Self {
+            deflection: FftDeflection::new(cap),
+            p: vec![0.0; cap],
+            v: vec![0.0; cap],
+        }
+    }
+}
+
 impl History {
-    /// ρ̄h at physical point `x` (m).
+    /// `ρ̄h` at the physical points `xp` (m, ascending) into `out`. Inside the level's grid:
+    /// cubic interpolation of its `ρ̄` and deflection; outside (no pressure, `ρ̄ = 1`): cubic
+    /// interpolation of the deflection on the grid extended by `far`, or the direct sum
+    /// ([`Self::rho_h_at`]) if the extension does not fit in `far`.
+    fn rho_h_on(&self, xp: &[f64], far: &mut FarField, out: &mut [f64]) {
+        let n = self.x.len();
+        let x0 = self.x[0];
+        let dx = self.x[1] - x0;
+        let (first, last) = (xp[0], xp[xp.len() - 1]);
+        // Extended node indices k_lo ..= k_hi (the old nodes are 0 ..= n − 1), two spare nodes
+        // beyond each point for the interpolation stencil.
+        let k_lo = (((first - x0) / dx).floor() as isize - 2).min(0);
+        let k_hi = (((last - x0) / dx).ceil() as isize + 2).max(n as isize - 1);
+        let m = (k_hi - k_lo + 1) as usize;
+        let inside = k_lo == 0 && k_hi == n as isize - 1;
+        if !inside && m > far.p.len() {
+            for (o, &x) in out.iter_mut().zip(xp) {
+                *o = self.rho_h_at(x);
+            }
+            return;
+        }
+        if !inside {
+            let off = (-k_lo) as usize;
+            far.p.fill(0.0);
+            for (q, &pj) in far.p[off..off + n].iter_mut().zip(&self.p) {
+                *q = pj / self.p_h;
+            }
+            far.deflection.apply(&far.p, dx / self.b, &mut far.v);
+            let scale = -self.b * self.b / self.radius;
+            for v in &mut far.v[..m] {
+                *v *= scale;
+            }
+            // The level's own deflection on its nodes (the same values up to rounding).
+            far.v[off..off + n].copy_from_slice(&self.v);
+        }
+        for (o, &x) in out.iter_mut().zip(xp) {
+            let s = (x - x0) / dx;
+            let parabola = self.h0 + x * x / (2.0 * self.radius);
+            *o = if s >= 0.0 && s <= (n - 1) as f64 {
+                lagrange4(&self.rho, s) * (parabola + lagrange4(&self.v, s))
+            } else {
+                parabola + lagrange4(&far.v[..m], s - k_lo as f64)
+            };
+        }
+    }
+
+    /// ρ̄h at physical point `x` (m), outside the grid by the direct sum.
     fn rho_h_at(&self, x: f64) -> f64 {
         let n = self.x.len();
         let x0 = self.x[0];
@@ -728,6 +796,9 @@ pub fn solve_transient_observed(
         p_old_buf: vec![0.0; opts.nodes],
         rhs: vec![0.0; opts.nodes],
         x: vec![0.0; opts.nodes],
+        x_phys: vec![0.0; opts.nodes],
+        rho_h: vec![0.0; opts.nodes],
+        far: FarField::new(FAR_FIELD_NODES * opts.nodes),
         u_ref,
         e_prime,
         lubricant,
@@ -847,6 +918,10 @@ fn interpolate(a: &TimeLevel, b: &TimeLevel, s: f64) -> TimeLevel {
     }
 }
 
+/// The extended grid of [`FarField`] holds up to this many times the grid's nodes (a domain
+/// that grows more from one level to the next takes the direct sum).
+const FAR_FIELD_NODES: usize = 2;
+
 /// The transient driver's state between levels: the solver, the last two levels' physical
 /// state and the buffers of the time derivative and the warm start.
 struct Stepper<'a> {
@@ -857,6 +932,10 @@ struct Stepper<'a> {
     p_old_buf: Vec<f64>,
     rhs: Vec<f64>,
     x: Vec<f64>,
+    /// The current grid in metres, and a past level's `ρ̄h` on it.
+    x_phys: Vec<f64>,
+    rho_h: Vec<f64>,
+    far: FarField,
     u_ref: f64,
     e_prime: f64,
     lubricant: &'a Lubricant,
@@ -1005,13 +1084,18 @@ impl Stepper<'_> {
             growth > GROWTH_PER_STEP,
         );
         self.x.copy_from_slice(self.solver.level().x);
-        for (i, xi) in self.x.iter().enumerate() {
-            let xp = xi * b;
-            let mut s = c1 * self.hist[n_h - 1].rho_h_at(xp);
-            if c2 != 0.0 {
-                s += c2 * self.hist[n_h - 2].rho_h_at(xp);
+        for (xp, xi) in self.x_phys.iter_mut().zip(&self.x) {
+            *xp = xi * b;
+        }
+        self.hist[n_h - 1].rho_h_on(&self.x_phys, &mut self.far, &mut self.rho_h);
+        for (r, v) in self.rhs.iter_mut().zip(&self.rho_h) {
+            *r = factor * c1 * v;
+        }
+        if c2 != 0.0 {
+            self.hist[n_h - 2].rho_h_on(&self.x_phys, &mut self.far, &mut self.rho_h);
+            for (r, v) in self.rhs.iter_mut().zip(&self.rho_h) {
+                *r += factor * c2 * v;
             }
-            self.rhs[i] = factor * s;
         }
         self.solver.rhs_mut().copy_from_slice(&self.rhs);
         // Warm start: previous pressure remapped to the current grid and scaling.
@@ -1375,4 +1459,71 @@ pub fn solve_quasi_steady(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A past level with a Hertzian pressure on [−4.5b, 1.5b] and its own deflection.
+    fn hertzian_history(n: usize) -> History {
+        let (b, r, p_h) = (1e-4, 0.01, 0.5e9);
+        let dxh = 6.0 / (n - 1) as f64;
+        let xh: Vec<f64> = (0..n).map(|i| -4.5 + i as f64 * dxh).collect();
+        let ph: Vec<f64> = xh
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                if i == 0 || i == n - 1 {
+                    0.0
+                } else {
+                    (1.0 - x * x).max(0.0).sqrt()
+                }
+            })
+            .collect();
+        let mut d = vec![0.0; n];
+        FftDeflection::new(n).apply(&ph, dxh, &mut d);
+        History {
+            x: xh.iter().map(|x| x * b).collect(),
+            p: ph.iter().map(|p| p * p_h).collect(),
+            rho: ph.iter().map(|p| 1.0 + 0.1 * p).collect(),
+            v: d.iter().map(|d| -b * b / r * d).collect(),
+            h0: 2e-7,
+            radius: r,
+            b,
+            p_h,
+            t: 0.0,
+        }
+    }
+
+    /// `ρ̄h` on a grid reaching past the old one on both sides: the extended-grid deflection
+    /// against the direct sum over the old nodes at each point (`docs/formulation.md` §10,
+    /// the remap of the time derivative), inside identical, outside to 1e-7 of the largest
+    /// `ρ̄h` (measured 8.4e-9: the cubic interpolation of the far field between the nodes);
+    /// and the direct sum where the extension does not fit.
+    #[test]
+    fn far_field_by_fft_matches_the_direct_sum() {
+        let hist = hertzian_history(129);
+        let b = hist.b;
+        let xp: Vec<f64> = (0..301).map(|i| (-7.0 + i as f64 * 0.035) * b).collect();
+        let direct: Vec<f64> = xp.iter().map(|&x| hist.rho_h_at(x)).collect();
+        let mut far = FarField::new(2 * 129);
+        let mut out = vec![0.0; xp.len()];
+        hist.rho_h_on(&xp, &mut far, &mut out);
+        let scale = direct.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut worst = 0.0f64;
+        for ((&x, a), d) in xp.iter().zip(&out).zip(&direct) {
+            let inside = x >= hist.x[0] && x <= hist.x[128];
+            if inside {
+                assert_eq!(a, d, "inside at x = {x}");
+            }
+            worst = worst.max((a - d).abs() / scale);
+        }
+        eprintln!("largest difference / film: {worst:.1e}");
+        assert!(worst < 1e-7, "{worst:.2e}");
+        // Too small a far field: the direct sum, exactly.
+        let mut small = FarField::new(130);
+        hist.rho_h_on(&xp, &mut small, &mut out);
+        assert_eq!(out, direct);
+    }
 }
