@@ -136,10 +136,13 @@ impl<const W: usize> BandLu<W> {
         for i in (0..m).rev() {
             let row = &self.a[i * wd + W..i * wd + 3 * W + 1];
             let win = &x[i..i + 2 * W + 1];
+            // The terms of the nodes solved earlier first, the one just solved last: the
+            // chain from one row to the next is one product (the solve is latency-bound).
             let mut s = win[0];
-            for k in 1..=2 * W {
+            for k in (2..=2 * W).rev() {
                 s -= row[k] * win[k];
             }
+            s -= row[1] * win[1];
             x[i] = s * self.inv_diag[i];
         }
         b[..m].copy_from_slice(&x[..m]);

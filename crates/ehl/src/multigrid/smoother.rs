@@ -101,13 +101,26 @@ impl Smoother {
                 continue;
             }
             // J(i, i + d) for d = −w−1 … w+1 (the distributive columns need one more on each
-            // side), zero on held columns and outside the interior.
+            // side), zero on held columns and outside the interior: the local part plus
+            // −Σ_o g_{i,o} K_{|o−2−d|}/π (the Jacobian entry of `crate::problem::linearise`).
+            let (g, loc) = (&lin.g[i], &lin.loc[i]);
             for (k, jv) in jrow.iter_mut().enumerate() {
-                let j = i as isize + k as isize - (w as isize + 1);
+                let d = k as isize - (w as isize + 1);
+                let j = i as isize + d;
                 *jv = if j < 1 || j as usize > n - 2 || self.held[j as usize] {
                     0.0
                 } else {
-                    lin.entry(i, j as usize, &self.kpi, elastic)
+                    let mut v = if d.abs() <= 2 {
+                        loc[(d + 2) as usize]
+                    } else {
+                        0.0
+                    };
+                    if elastic {
+                        for (o, go) in g.iter().enumerate() {
+                            v -= go * self.kpi[(o as isize - 2 - d).unsigned_abs()];
+                        }
+                    }
+                    v
                 };
             }
             let mut any = false;

@@ -137,26 +137,6 @@ impl Linearisation {
         self.g[i].iter().sum()
     }
 
-    /// The Jacobian entry `∂F_i/∂P_j` of an active row `i`, with `kpi[m] = K_m/π` of this grid
-    /// (`kpi` long enough for `|i − j| + 2`).
-    #[inline]
-    pub fn entry(&self, i: usize, j: usize, kpi: &[f64], elastic: bool) -> f64 {
-        let d = j as isize - i as isize;
-        let mut v = if (-2..=2).contains(&d) {
-            self.loc[i][(d + 2) as usize]
-        } else {
-            0.0
-        };
-        if elastic {
-            for (o, go) in self.g[i].iter().enumerate() {
-                if *go != 0.0 {
-                    v -= go * kpi[(i as isize + o as isize - 2 - j as isize).unsigned_abs()];
-                }
-            }
-        }
-        v
-    }
-
     /// `out = J (v, w)` on the interior rows (held rows: `out_i = v_i`; `out_0 = out_{N−1} = 0`)
     /// and returns the load row `Δ Σ v + Σ_i load_h_i δH_i` (the second sum, the asperities'
     /// load change through the film change `δH`, only for rough surfaces). `v` must vanish at
