@@ -720,8 +720,11 @@ impl LevelSolver {
 
 /// The largest merit of a warm start from which a transient level is solved on its finest
 /// grid alone; a worse start is solved by full multigrid from the start injected to the
-/// coarser grids.
-pub const WARM_START_MERIT: f64 = 1e-3;
+/// coarser grids. The time extrapolation of the paper's cam histories starts most levels
+/// at a merit of 1e-3 … 1e-1; from there the full-multigrid pass over the coarser grids
+/// costs more than the one or two extra Newton steps on the finest grid it saves (at 513
+/// nodes, 1.8 against 2.9 ms a level for the flat follower, the films within 2e-6).
+pub const WARM_START_MERIT: f64 = 0.1;
 
 /// Dense Newton on `lv` to the multigrid's residual tolerance, reported as a [`SolveInfo`].
 fn newton_info(
