@@ -90,7 +90,8 @@ pub(crate) struct CycleParams {
 }
 
 /// Prepares the linear operators of levels `0 ..= k` (`levels[0]` the coarsest grid of the
-/// solve, which has a dense Jacobian) for a Newton step on level `k`, whose
+/// solve, which has a dense Jacobian, assembled and factored again only if
+/// `refactor_coarsest` or `k = 0`) for a Newton step on level `k`, whose
 /// state (fields and held set in `lins[k].lin`) is current: the coarse states are sampled from
 /// the finer ones, linearised and factored. Returns false if the coarsest factorisation fails.
 pub(crate) fn prepare(
@@ -100,6 +101,7 @@ pub(crate) fn prepare(
     c: &Coefficients,
     fluid: &dyn crate::fluid::Fluid,
     cp: &CycleParams,
+    refactor_coarsest: bool,
 ) {
     lins[k].lin.compute(&levels[k], c);
     for j in (0..=k).rev() {
@@ -121,6 +123,9 @@ pub(crate) fn prepare(
         let lv = &levels[j];
         let ll = &mut lins[j];
         if j == 0 {
+            if k > 0 && !refactor_coarsest {
+                continue;
+            }
             let dense = ll
                 .dense
                 .as_mut()

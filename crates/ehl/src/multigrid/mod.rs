@@ -612,7 +612,9 @@ impl Hierarchy {
             self.extend_free_boundaries(k, c, fluid);
             // Linearisation and the linear system A z = r.
             self.set_held(k, c);
-            // The linear solves run over grids `c0 ..= k`.
+            // The linear solves run over grids `c0 ..= k`; the coarsest grid's dense factors
+            // are those of the solve's first step (a preconditioner, which FGMRES does not
+            // need exact; at 129 nodes the factorisation is the costliest part of a step).
             let c0 = self.coarsest.min(k);
             linear::prepare(
                 &mut self.levels[c0..],
@@ -621,6 +623,7 @@ impl Hierarchy {
                 c,
                 fluid,
                 &cp,
+                it == 0,
             );
             let lv = &self.levels[k];
             let held = &self.lins[k].lin.held;
