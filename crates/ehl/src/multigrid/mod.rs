@@ -65,7 +65,9 @@ pub enum CycleKind {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct MultigridOptions {
-    /// Number of grids; `None` chooses a coarsest grid of about 33 nodes.
+    /// Number of grids; `None` chooses a coarsest grid of about 33 nodes. The linear solves
+    /// stop at the first of them whose spacing resolves the Hertz zone ([`COARSEST_SPACING`]
+    /// half-widths; at most 129 nodes, solved by dense LU).
     pub levels: Option<usize>,
     /// V- or W-cycles.
     pub cycle: CycleKind,
@@ -122,6 +124,21 @@ impl Default for MultigridOptions {
 }
 
 impl MultigridOptions {
+    /// The options of a time level (and of a quasi-steady angle), solved from the
+    /// extrapolation of the previous levels: the residual and load tolerance 1e-6, the film
+    /// tolerance 1e-6 of the minimum film as for a steady solve, and no nonlinear sweep
+    /// before each Newton step (from a start this close it costs more than the Newton step it
+    /// saves). Against a tolerance of 1e-8 with one sweep, over the paper's flat and roller
+    /// histories at 513 nodes (481 levels each), the minimum films differ by at most 9.3e-7
+    /// and 2.2e-6 of themselves, and the levels cost about a quarter less.
+    pub fn transient() -> Self {
+        Self {
+            tolerance: 1e-6,
+            nonlinear_sweeps: 0,
+            ..Self::default()
+        }
+    }
+
     fn cycle_params(&self) -> CycleParams {
         CycleParams {
             pre: self.pre_sweeps,
@@ -285,6 +302,8 @@ pub(crate) struct Hierarchy {
     p_ls: Vec<f64>,
     /// The last line search: the step length kept and whether the merit rose.
     last_step: (f64, bool),
+    /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
+    coarsest: usize,
 }
 
 impl std::fmt::Debug for Hierarchy {
@@ -294,6 +313,32 @@ impl std::fmt::Debug for Hierarchy {
             .field("levels", &self.levels.len())
             .finish()
     }
+}
+
+/// The largest spacing (Hertzian half-widths) of the coarsest grid of the linear multigrid:
+/// the coarse grids serve the correction of the contact's own error, which a grid with fewer
+/// than about two intervals per half-width cannot represent (on the paper's cam histories,
+/// flooded, stopping at a 33-node grid instead takes 2.5 times the cycles per time level). On
+/// a wide (flooded) domain the linear solves stop at the first grid this fine.
+pub const COARSEST_SPACING: f64 = 0.5;
+
+/// The most nodes of a coarsest grid, solved by dense LU (`O(n³)`).
+const DENSE_MAX_NODES: usize = 129;
+
+/// The coarsest grid of the linear solves: the first whose spacing is at most
+/// [`COARSEST_SPACING`], but none with more than [`DENSE_MAX_NODES`] nodes (unless it is the
+/// coarsest of the hierarchy).
+fn coarsest_linear_level(levels: &[Level]) -> usize {
+    levels
+        .iter()
+        .position(|l| l.dx <= COARSEST_SPACING)
+        .unwrap_or(levels.len() - 1)
+        .min(
+            levels
+                .iter()
+                .rposition(|l| l.n <= DENSE_MAX_NODES)
+                .unwrap_or(0),
+        )
 }
 
 /// The least load, as a fraction of the target, of a state a step may lead to.
@@ -339,8 +384,12 @@ impl Hierarchy {
         let lins = levels
             .iter()
             .enumerate()
-            .map(|(k, l)| LinearLevel::new(l.n, l.dx, k == 0, (l.dx / dx_ref).powi(2)))
+            .map(|(k, l)| {
+                let dense = k == 0 || l.n <= DENSE_MAX_NODES;
+                LinearLevel::new(l.n, l.dx, dense, (l.dx / dx_ref).powi(2))
+            })
             .collect();
+        let coarsest = coarsest_linear_level(&levels);
         Ok(Self {
             levels,
             lins,
@@ -354,6 +403,7 @@ impl Hierarchy {
             h0_save: 0.0,
             p_ls: vec![0.0; nodes],
             last_step: (0.0, false),
+            coarsest,
         })
     }
 
@@ -364,6 +414,7 @@ impl Hierarchy {
             l.set_domain(xa, xb);
             ll.smoother.set_dx(l.dx);
         }
+        self.coarsest = coarsest_linear_level(&self.levels);
     }
 
     /// Finest-grid nodes.
@@ -627,7 +678,7 @@ impl Hierarchy {
             self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
             self.extend_free_boundaries(k, c, fluid);
             let merit0 = self.levels[k].merit(c);
-            let rep = self.newton_direction(k, c, fluid, &cp, opts);
+            let rep = self.newton_direction(k, c, fluid, &cp, opts, it == 0);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
@@ -720,7 +771,8 @@ impl Hierarchy {
     }
 
     /// The Newton correction `self.z` of grid `k` at its current state (held set,
-    /// linearisation, row weights and the multigrid-preconditioned linear solve).
+    /// linearisation, row weights and the multigrid-preconditioned linear solve; `refactor`:
+    /// the coarsest grid's dense factors anew).
     fn newton_direction(
         &mut self,
         k: usize,
@@ -728,10 +780,23 @@ impl Hierarchy {
         fluid: &dyn Fluid,
         cp: &CycleParams,
         opts: &MultigridOptions,
+        refactor: bool,
     ) -> linear::LinearReport {
         let n = self.levels[k].n;
         self.set_held(k, c);
-        linear::prepare(&mut self.levels, &mut self.lins, k, c, fluid, cp);
+        // The linear solves run over grids `c0 ..= k`; the coarsest grid's dense factors
+        // are those of the solve's first step (a preconditioner, which FGMRES does not
+        // need exact; at 129 nodes the factorisation is the costliest part of a step).
+        let c0 = self.coarsest.min(k);
+        linear::prepare(
+            &mut self.levels[c0..],
+            &mut self.lins[c0..],
+            k - c0,
+            c,
+            fluid,
+            cp,
+            refactor,
+        );
         let lv = &self.levels[k];
         let held = &self.lins[k].lin.held;
         let active = held.iter().filter(|h| !**h).count().max(1) as f64;
@@ -751,10 +816,10 @@ impl Hierarchy {
         let wl = 1.0 / lv.load_target.abs().max(1e-300);
         self.load_weight = wl;
         linear::solve(
-            &mut self.levels,
-            &mut self.lins,
+            &mut self.levels[c0..],
+            &mut self.lins[c0..],
             &mut self.krylov,
-            k,
+            k - c0,
             c,
             cp,
             &self.rhs[..n + 1],
@@ -813,8 +878,9 @@ impl Hierarchy {
             && lv.load() >= LEAST_LOAD * lv.load_target
             && lv.merit(c).is_finite()
         {
-            for _ in 0..steps {
-                let rep = self.newton_direction(k, c, fluid, cp, opts);
+            for j in 0..steps {
+                // The full step moved the state: the coarsest factors anew at its first step.
+                let rep = self.newton_direction(k, c, fluid, cp, opts, j == 0);
                 w.cycles += rep.iterations;
                 w.steps += 1;
                 if !self.line_search(k, c, fluid, tolerance) {

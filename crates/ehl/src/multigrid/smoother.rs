@@ -32,7 +32,7 @@ pub(crate) const HALF_BAND: usize = 3;
 
 /// The factored banded relaxation system of one level.
 pub(crate) struct Smoother {
-    band: BandLu,
+    band: BandLu<HALF_BAND>,
     /// Whether column `j` is Jacobi-distributive.
     jd: Vec<bool>,
     /// Interior nodes that are held.
@@ -47,7 +47,7 @@ impl Smoother {
     /// Buffers for a grid of `n` nodes and spacing `dx`.
     pub fn new(n: usize, dx: f64) -> Self {
         Self {
-            band: BandLu::new(n.saturating_sub(2).max(1), HALF_BAND),
+            band: BandLu::new(n.saturating_sub(2).max(1)),
             jd: vec![false; n],
             held: vec![true; n],
             kpi: (0..HALF_BAND + 4)
@@ -101,13 +101,26 @@ impl Smoother {
                 continue;
             }
             // J(i, i + d) for d = −w−1 … w+1 (the distributive columns need one more on each
-            // side), zero on held columns and outside the interior.
+            // side), zero on held columns and outside the interior: the local part plus
+            // −Σ_o g_{i,o} K_{|o−2−d|}/π (the Jacobian entry of `crate::problem::linearise`).
+            let (g, loc) = (&lin.g[i], &lin.loc[i]);
             for (k, jv) in jrow.iter_mut().enumerate() {
-                let j = i as isize + k as isize - (w as isize + 1);
+                let d = k as isize - (w as isize + 1);
+                let j = i as isize + d;
                 *jv = if j < 1 || j as usize > n - 2 || self.held[j as usize] {
                     0.0
                 } else {
-                    lin.entry(i, j as usize, &self.kpi, elastic)
+                    let mut v = if d.abs() <= 2 {
+                        loc[(d + 2) as usize]
+                    } else {
+                        0.0
+                    };
+                    if elastic {
+                        for (o, go) in g.iter().enumerate() {
+                            v -= go * self.kpi[(o as isize - 2 - d).unsigned_abs()];
+                        }
+                    }
+                    v
                 };
             }
             let mut any = false;
@@ -139,7 +152,14 @@ impl Smoother {
 
     /// One sweep: `dv ← dv + T(ω ∘ y)` with `(J T)_w y = res` (`res` and `dv` of length n, the
     /// interior used; `y` a scratch of length n).
-    pub fn sweep(&self, res: &[f64], y: &mut [f64], dv: &mut [f64], omega_gs: f64, omega_ja: f64) {
+    pub fn sweep(
+        &mut self,
+        res: &[f64],
+        y: &mut [f64],
+        dv: &mut [f64],
+        omega_gs: f64,
+        omega_ja: f64,
+    ) {
         if !self.ready {
             return;
         }

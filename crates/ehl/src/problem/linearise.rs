@@ -137,26 +137,6 @@ impl Linearisation {
         self.g[i].iter().sum()
     }
 
-    /// The Jacobian entry `∂F_i/∂P_j` of an active row `i`, with `kpi[m] = K_m/π` of this grid
-    /// (`kpi` long enough for `|i − j| + 2`).
-    #[inline]
-    pub fn entry(&self, i: usize, j: usize, kpi: &[f64], elastic: bool) -> f64 {
-        let d = j as isize - i as isize;
-        let mut v = if (-2..=2).contains(&d) {
-            self.loc[i][(d + 2) as usize]
-        } else {
-            0.0
-        };
-        if elastic {
-            for (o, go) in self.g[i].iter().enumerate() {
-                if *go != 0.0 {
-                    v -= go * kpi[(i as isize + o as isize - 2 - j as isize).unsigned_abs()];
-                }
-            }
-        }
-        v
-    }
-
     /// `out = J (v, w)` on the interior rows (held rows: `out_i = v_i`; `out_0 = out_{N−1} = 0`)
     /// and returns the load row `Δ Σ v + Σ_i load_h_i δH_i` (the second sum, the asperities'
     /// load change through the film change `δH`, only for rough surfaces). `v` must vanish at
@@ -180,18 +160,33 @@ impl Linearisation {
         }
         out[0] = 0.0;
         out[n - 1] = 0.0;
-        for i in 1..n - 1 {
+        // The rows next to the ends, whose stencil reaches past them.
+        let edge = |i: usize| -> f64 {
+            let (loc, g) = (&self.loc[i], &self.g[i]);
+            let mut s = 0.0;
+            for o in 0..5 {
+                let m = i as isize + o as isize - 2;
+                if (0..n as isize).contains(&m) {
+                    let m = m as usize;
+                    s += loc[o] * v[m] + g[o] * self.dh[m];
+                }
+            }
+            s
+        };
+        for i in [1, n - 2] {
+            if i >= 1 && i < n - 1 {
+                out[i] = if self.held[i] { v[i] } else { edge(i) };
+            }
+        }
+        for i in 2..n.saturating_sub(2) {
             out[i] = if self.held[i] {
                 v[i]
             } else {
                 let (loc, g) = (&self.loc[i], &self.g[i]);
+                let (vw, dw) = (&v[i - 2..i + 3], &self.dh[i - 2..i + 3]);
                 let mut s = 0.0;
                 for o in 0..5 {
-                    let m = i as isize + o as isize - 2;
-                    if (0..n as isize).contains(&m) {
-                        let m = m as usize;
-                        s += loc[o] * v[m] + g[o] * self.dh[m];
-                    }
+                    s += loc[o] * vw[o] + g[o] * dw[o];
                 }
                 s
             };
