@@ -1342,7 +1342,8 @@ fn prev_central_film(prev: &History, b: f64, r: f64) -> f64 {
 }
 
 /// The quasi-steady film at each time level: the steady problem at the level's instantaneous
-/// conditions (no squeeze term), each level warm-started from the last one that succeeded.
+/// conditions (no squeeze term), each level warm-started from the last one that succeeded
+/// (extrapolated linearly in time from the last two, as a transient level is).
 /// A level with `u_e = 0` has no steady solution and gets an error, as does a level where the
 /// solver fails; neither stops the run.
 pub fn solve_quasi_steady(
@@ -1370,7 +1371,13 @@ pub fn solve_quasi_steady(
     let mut prev_x = vec![0.0; opts.nodes];
     let mut prev_p = vec![0.0; opts.nodes];
     let mut prev_h0: Option<f64> = None;
+    let mut prev_t = 0.0;
+    // The success before the last, for the extrapolation in time (as a transient level's).
+    let mut older_x = vec![0.0; opts.nodes];
+    let mut older_p = vec![0.0; opts.nodes];
+    let mut older: Option<(f64, f64)> = None;
     let mut p_buf = vec![0.0; opts.nodes];
+    let mut p_old_buf = vec![0.0; opts.nodes];
     let mut x_buf = vec![0.0; opts.nodes];
     let mut work = TractionWork::default();
     for lvl in levels {
@@ -1418,6 +1425,18 @@ pub fn solve_quasi_steady(
             Some(h0) => {
                 x_buf.copy_from_slice(solver.level().x);
                 warm_start_pressure(&x_buf, b, p_h, &prev_x, &prev_p, &mut p_buf);
+                let mut h0 = h0;
+                if let Some((t_old, h0_old)) = older {
+                    // Linear extrapolation from the last two angles at the same physical points.
+                    let w = (lvl.t - prev_t) / (prev_t - t_old);
+                    if w.is_finite() && w > 0.0 && w <= 2.0 {
+                        warm_start_pressure(&x_buf, b, p_h, &older_x, &older_p, &mut p_old_buf);
+                        for (p1, p2) in p_buf.iter_mut().zip(&p_old_buf) {
+                            *p1 = ((1.0 + w) * *p1 - w * p2).max(0.0);
+                        }
+                        h0 = (1.0 + w) * h0 - w * h0_old;
+                    }
+                }
                 solver.rhs_mut().fill(0.0);
                 solver.set_state(&p_buf, h0 / film_scale, &coeffs, &rheo);
                 solver.iterate(&coeffs, &rheo, &opts.multigrid)
@@ -1438,6 +1457,9 @@ pub fn solve_quasi_steady(
                         .as_ref()
                         .map(|m| (m, lubricant.eta0, &mut work)),
                 )));
+                older = prev_h0.map(|h| (prev_t, h));
+                std::mem::swap(&mut older_x, &mut prev_x);
+                std::mem::swap(&mut older_p, &mut prev_p);
                 for ((px, pp), (&xd, &pd)) in prev_x
                     .iter_mut()
                     .zip(prev_p.iter_mut())
@@ -1447,6 +1469,7 @@ pub fn solve_quasi_steady(
                     *pp = pd * p_h;
                 }
                 prev_h0 = Some(view.h0 * film_scale);
+                prev_t = lvl.t;
             }
             Ok(info) => {
                 out.push(Err(EhlError::FilmCollapsed {
@@ -1454,10 +1477,12 @@ pub fn solve_quasi_steady(
                     nodes: info.nodes,
                 }));
                 prev_h0 = None;
+                older = None;
             }
             Err(e) => {
                 out.push(Err(e));
                 prev_h0 = None;
+                older = None;
             }
         }
     }
