@@ -1372,10 +1372,12 @@ pub fn solve_quasi_steady(
     let mut prev_p = vec![0.0; opts.nodes];
     let mut prev_h0: Option<f64> = None;
     let mut prev_t = 0.0;
-    // The success before the last, for the extrapolation in time (as a transient level's).
+    let mut prev_u = 0.0f64;
+    // The success before the last (x, p; t, h₀, u_e), for the extrapolation in time (as a
+    // transient level's).
     let mut older_x = vec![0.0; opts.nodes];
     let mut older_p = vec![0.0; opts.nodes];
-    let mut older: Option<(f64, f64)> = None;
+    let mut older: Option<(f64, f64, f64)> = None;
     let mut p_buf = vec![0.0; opts.nodes];
     let mut p_old_buf = vec![0.0; opts.nodes];
     let mut x_buf = vec![0.0; opts.nodes];
@@ -1426,10 +1428,13 @@ pub fn solve_quasi_steady(
                 x_buf.copy_from_slice(solver.level().x);
                 warm_start_pressure(&x_buf, b, p_h, &prev_x, &prev_p, &mut p_buf);
                 let mut h0 = h0;
-                if let Some((t_old, h0_old)) = older {
-                    // Linear extrapolation from the last two angles at the same physical points.
+                if let Some((t_old, h0_old, u_old)) = older {
+                    // Linear extrapolation from the last two angles at the same physical points,
+                    // not across a reversal of u_e (the steady film vanishes there).
                     let w = (lvl.t - prev_t) / (prev_t - t_old);
-                    if w.is_finite() && w > 0.0 && w <= 2.0 {
+                    let same_sign =
+                        u_old.signum() == prev_u.signum() && prev_u.signum() == coeffs.u;
+                    if same_sign && w.is_finite() && w > 0.0 && w <= 2.0 {
                         warm_start_pressure(&x_buf, b, p_h, &older_x, &older_p, &mut p_old_buf);
                         for (p1, p2) in p_buf.iter_mut().zip(&p_old_buf) {
                             *p1 = ((1.0 + w) * *p1 - w * p2).max(0.0);
@@ -1457,7 +1462,7 @@ pub fn solve_quasi_steady(
                         .as_ref()
                         .map(|m| (m, lubricant.eta0, &mut work)),
                 )));
-                older = prev_h0.map(|h| (prev_t, h));
+                older = prev_h0.map(|h| (prev_t, h, prev_u));
                 std::mem::swap(&mut older_x, &mut prev_x);
                 std::mem::swap(&mut older_p, &mut prev_p);
                 for ((px, pp), (&xd, &pd)) in prev_x
@@ -1470,6 +1475,7 @@ pub fn solve_quasi_steady(
                 }
                 prev_h0 = Some(view.h0 * film_scale);
                 prev_t = lvl.t;
+                prev_u = lvl.u_e;
             }
             Ok(info) => {
                 out.push(Err(EhlError::FilmCollapsed {
