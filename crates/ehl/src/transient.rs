@@ -720,11 +720,12 @@ impl LevelSolver {
 
 /// The largest merit of a warm start from which a transient level is solved on its finest
 /// grid alone; a worse start is solved by full multigrid from the start injected to the
-/// coarser grids. The time extrapolation of the paper's cam histories starts most levels
-/// at a merit of 1e-3 … 1e-1; from there the full-multigrid pass over the coarser grids
-/// costs more than the one or two extra Newton steps on the finest grid it saves (at 513
-/// nodes, 1.8 against 2.9 ms a level for the flat follower, the films within 2e-6).
-pub const WARM_START_MERIT: f64 = 0.1;
+/// coarser grids. The time extrapolation of the paper's cam histories starts most levels at
+/// a merit of 1e-3 … 1e-1. On grids of 513 nodes and fewer the finest grid alone would do
+/// (and cost a third less), but from 2049 nodes up, without the full-multigrid pass, levels
+/// of both followers' histories stall after 40 Newton steps (residual 1e-4 … 1e-3); with it
+/// every level of both converges at 257 … 4097 nodes.
+pub const WARM_START_MERIT: f64 = 1e-3;
 
 /// Dense Newton on `lv` to the multigrid's residual tolerance, reported as a [`SolveInfo`].
 fn newton_info(
