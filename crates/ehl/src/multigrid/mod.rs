@@ -129,8 +129,8 @@ impl MultigridOptions {
     /// tolerance 1e-6 of the minimum film as for a steady solve, and no nonlinear sweep
     /// before each Newton step (from a start this close it costs more than the Newton step it
     /// saves). Against a tolerance of 1e-8 with one sweep, over the paper's flat and roller
-    /// histories at 513 nodes (481 levels each), the minimum films differ by at most 9.3e-7
-    /// and 2.2e-6 of themselves, and the levels cost about a quarter less.
+    /// histories at 513 nodes (481 levels each), the minimum films differ by at most 1.5e-6
+    /// and 1.9e-6 of themselves, and the levels cost about a fifth less.
     pub fn transient() -> Self {
         Self {
             tolerance: 1e-6,
