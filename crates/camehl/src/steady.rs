@@ -522,6 +522,8 @@ struct SolverReport {
     levels: usize,
     /// Newton steps on the finest grid.
     iterations: usize,
+    /// Newton steps of the watchdog line search on the finest grid, besides `iterations`.
+    watchdog_steps: usize,
     /// Multigrid cycles on the finest grid (Newton: its steps).
     cycles: usize,
     /// Work in units of one FFT deflection on the finest grid.
@@ -678,6 +680,7 @@ fn solve(
             nodes: sol.info.nodes,
             levels: sol.info.levels,
             iterations: sol.info.iterations,
+            watchdog_steps: sol.info.watchdog_steps,
             cycles: sol.info.cycles,
             work_units: sol.info.work_units,
             residual: sol.info.residual,
@@ -810,8 +813,15 @@ fn print_summary(r: &Report) {
         s.method, s.nodes, s.levels, s.domain[0], s.domain[1],
     );
     println!(
-        "  Newton steps = {}, cycles = {}, work = {:.0} FFT units, residual = {:.3e}, load error = {:.3e}, film error = {:.1e}, converged = {}",
-        s.iterations, s.cycles, s.work_units, s.residual, s.load_error, s.film_error, s.converged
+        "  Newton steps = {} (+{} watchdog), cycles = {}, work = {:.0} FFT units, residual = {:.3e}, load error = {:.3e}, film error = {:.1e}, converged = {}",
+        s.iterations,
+        s.watchdog_steps,
+        s.cycles,
+        s.work_units,
+        s.residual,
+        s.load_error,
+        s.film_error,
+        s.converged
     );
     crate::steady_friction::print(&r.friction);
 }
