@@ -455,24 +455,17 @@ impl History {
         let (first, last) = (xp[0], xp[xp.len() - 1]);
         // Extended node indices k_lo ..= k_hi (the old nodes are 0 ..= n − 1), two spare nodes
         // beyond each point for the interpolation stencil.
-        let lo = ((first - x0) / dx).floor() - 2.0;
-        let hi = ((last - x0) / dx).ceil() + 2.0;
+        let lo = (((first - x0) / dx).floor() - 2.0).min(0.0);
+        let hi = (((last - x0) / dx).ceil() + 2.0).max((n - 1) as f64);
         if !(lo.is_finite() && hi.is_finite() && hi - lo < far.p.len() as f64) {
             for (o, &x) in out.iter_mut().zip(xp) {
                 *o = self.rho_h_at(x);
             }
             return;
         }
-        let k_lo = (lo as isize).min(0);
-        let k_hi = (hi as isize).max(n as isize - 1);
+        let (k_lo, k_hi) = (lo as isize, hi as isize);
         let m = (k_hi - k_lo + 1) as usize;
         let inside = k_lo == 0 && k_hi == n as isize - 1;
-        if !inside && m > far.p.len() {
-            for (o, &x) in out.iter_mut().zip(xp) {
-                *o = self.rho_h_at(x);
-            }
-            return;
-        }
         if !inside {
             let off = (-k_lo) as usize;
             far.p.fill(0.0);
