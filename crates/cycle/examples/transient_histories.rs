@@ -4,7 +4,8 @@
 //! residual and film error, and the wall time per level.
 //!
 //! `cargo run --release -p cycle --example transient_histories -- [N,N,…] [XA,XB]`
-//! (default `257,1025,4097` on the transient's default domain, `-4.5,4.5` half-widths).
+//! (default `257,1025,4097` on the transient's default, flooded domain; `XA,XB` fixes the domain
+//! in half-widths).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};

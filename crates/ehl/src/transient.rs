@@ -25,16 +25,22 @@
 //!   exactly from the old piecewise-constant pressure. The history is thus the same physical
 //!   quantity at the same physical place, to fourth order, however the grid moves; a test
 //!   shows that a constant contact on a grid rescaled every step keeps its steady film.
-//! - Inlet: the domain (default `[−4.5, 4.5]` half-widths, symmetric) lets the inlet be on
-//!   either side; the upwind direction of the wedge term follows the sign of `u_e` at each level.
+//! - Inlet: by default each level's domain is flooded ([`flooded_domain`]: the inlet far enough
+//!   upstream for the level's estimated film, on both sides around a reversal of `u_e`); a
+//!   fixed domain in half-widths is an option for starved-inlet studies. The upwind direction
+//!   of the wedge term follows the sign of `u_e` at each level.
 //!
 //! # Solving a level
 //! The start of a level is the linear extrapolation in time of the two previous levels'
 //! pressure at the current physical nodes (remapped, projected on `P ≥ 0`), with `H₀` chosen so
 //! that the central film is the extrapolated central film; the first step after the start
 //! uses the previous level alone. From there [`Solver::Multigrid`] (default) takes
-//! Newton–multigrid steps ([`crate::multigrid`]) and [`Solver::Newton`] dense Newton steps
-//! (`crate::newton`), both to the same tests (residual, load and film error).
+//! Newton–multigrid steps ([`crate::multigrid`]) on the finest grid if the start's merit is
+//! below [`WARM_START_MERIT`] ([`FINE_GRID_WARM_START_MERIT`] on grids finer than
+//! [`WARM_START_MAX_NODES`]; with a full-multigrid pass from the start if they have not
+//! converged after [`FINEST_ONLY_STEPS`]), and a full-multigrid pass from the start injected
+//! to the coarser grids otherwise; [`Solver::Newton`] takes dense Newton steps
+//! (`crate::newton`). Both stop on the same tests (residual, load and film error).
 //!
 //! Start-up: from the steady solution at the first level (needs u_e ≠ 0), or from rest with a
 //! given film constant h₀ (undeformed gap, zero pressure) for pure squeeze.
@@ -692,8 +698,10 @@ impl LevelSolver {
 
     /// Solves the current level from its current state: by Newton–multigrid steps on the
     /// finest grid where the state is close to the solution (merit below
-    /// [`WARM_START_MERIT`]), by a full-multigrid solve from the state injected to the coarser
-    /// grids otherwise (after an abrupt change of the conditions).
+    /// [`WARM_START_MERIT`], [`FINE_GRID_WARM_START_MERIT`] on fine grids; after
+    /// [`FINEST_ONLY_STEPS`] of them without convergence, a full-multigrid pass from the
+    /// start), by a full-multigrid solve from the state injected to the coarser grids
+    /// otherwise (after an abrupt change of the conditions).
     fn iterate(
         &mut self,
         c: &Coefficients,
@@ -702,8 +710,8 @@ impl LevelSolver {
     ) -> Result<SolveInfo, EhlError> {
         match self {
             LevelSolver::Multigrid(h) => {
-                if h.merit(c) <= WARM_START_MERIT {
-                    h.iterate(c, fluid, mg)
+                if h.merit(c) <= warm_start_merit(h.nodes()) {
+                    h.iterate_escalating(c, fluid, mg, FINEST_ONLY_STEPS)
                 } else {
                     let start = FmgStart::Current {
                         central_film: h.central_film(),
@@ -719,14 +727,38 @@ impl LevelSolver {
     }
 }
 
-/// The largest merit of a warm start from which a transient level is solved on its finest
-/// grid alone; a worse start is solved by full multigrid from the start injected to the
-/// coarser grids. The time extrapolation of the paper's cam histories starts most levels at
-/// a merit of 1e-3 … 1e-1. On grids of 513 nodes and fewer the finest grid alone would do
-/// (and cost a third less), but from 2049 nodes up, without the full-multigrid pass, levels
-/// of both followers' histories stall after 40 Newton steps (residual 1e-4 … 1e-3); with it
-/// every level of both converges at 257 … 4097 nodes.
-pub const WARM_START_MERIT: f64 = 1e-3;
+/// The largest merit of a warm start from which a transient level (or a quasi-steady angle)
+/// on a grid of up to [`WARM_START_MAX_NODES`] nodes is first solved on its finest grid alone;
+/// a worse start is solved by full multigrid from the start injected to the coarser grids.
+/// The time extrapolation of the paper's cam histories starts most levels at a merit of
+/// 1e-3 … 1e-1, from which, on these grids, the finest grid alone converges in two to four
+/// Newton steps at most levels and a full-multigrid pass costs more than the steps it saves.
+pub const WARM_START_MERIT: f64 = 0.1;
+
+/// The largest grid on which [`WARM_START_MERIT`] applies. On finer grids the outlet spike is
+/// sharper and more levels creep on the finest grid alone; there a start is solved on the
+/// finest grid alone only below [`FINE_GRID_WARM_START_MERIT`]. (On the paper's histories at
+/// 4097 nodes, the finest grid first from merit 0.1 costs twice the time per level.)
+pub const WARM_START_MAX_NODES: usize = 1025;
+
+/// The warm-start merit of grids finer than [`WARM_START_MAX_NODES`].
+pub const FINE_GRID_WARM_START_MERIT: f64 = 1e-3;
+
+/// The warm-start merit of a grid of `nodes` nodes.
+fn warm_start_merit(nodes: usize) -> f64 {
+    if nodes <= WARM_START_MAX_NODES {
+        WARM_START_MERIT
+    } else {
+        FINE_GRID_WARM_START_MERIT
+    }
+}
+
+/// The Newton steps on the finest grid alone after which a warm-started level that has not
+/// converged gets a full-multigrid pass from its start: on the paper's histories a few levels
+/// creep on the finest grid alone (at 1025 nodes, up to 30 and 37 Newton steps on the flat
+/// and roller histories, the line search cutting most of them), where the pass converges in
+/// a few.
+pub const FINEST_ONLY_STEPS: usize = 10;
 
 /// Dense Newton on `lv` to the multigrid's residual tolerance, reported as a [`SolveInfo`].
 fn newton_info(

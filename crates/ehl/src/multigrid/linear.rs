@@ -38,6 +38,8 @@ pub(crate) struct LinearLevel {
     pub smoother: Smoother,
     /// Dense bordered Jacobian (the coarsest level only).
     pub dense: Option<DenseJacobian>,
+    /// What `dense` was last factored for (`None`: no usable factors).
+    pub dense_key: Option<DenseKey>,
     /// `(Δ/Δ_ref)²` of the smoother's switch.
     pub switch_scale: f64,
     v: Vec<f64>,
@@ -61,6 +63,7 @@ impl LinearLevel {
             lin: Linearisation::new(n),
             smoother: Smoother::new(n, dx),
             dense: coarsest.then(|| DenseJacobian::new(n)),
+            dense_key: None,
             switch_scale,
             v: vec![0.0; n],
             w: 0.0,
@@ -89,11 +92,12 @@ pub(crate) struct CycleParams {
     pub switch: f64,
 }
 
-/// Prepares the linear operators of levels `0 ..= k` (`levels[0]` the coarsest grid of the
-/// solve, which has a dense Jacobian, assembled and factored again only if
-/// `refactor_coarsest` or `k = 0`) for a Newton step on level `k`, whose
+/// Prepares the linear operators of levels `0 ..= k` for a Newton step on level `k`, whose
 /// state (fields and held set in `lins[k].lin`) is current: the coarse states are sampled from
-/// the finer ones, linearised and factored. Returns false if the coarsest factorisation fails.
+/// the finer ones, linearised and factored. `levels[0]`, the coarsest grid of the solve, has
+/// a dense Jacobian; where it is not the grid of the step (`k > 0`) its factors are kept if
+/// they were made for the same spacing and direction ([`DenseKey`]) and not found stale.
+/// Returns whether they were kept.
 pub(crate) fn prepare(
     levels: &mut [Level],
     lins: &mut [LinearLevel],
@@ -101,8 +105,8 @@ pub(crate) fn prepare(
     c: &Coefficients,
     fluid: &dyn crate::fluid::Fluid,
     cp: &CycleParams,
-    refactor_coarsest: bool,
-) {
+) -> bool {
+    let mut kept = false;
     lins[k].lin.compute(&levels[k], c);
     for j in (0..=k).rev() {
         if j < k {
@@ -123,15 +127,12 @@ pub(crate) fn prepare(
         let lv = &levels[j];
         let ll = &mut lins[j];
         if j == 0 {
-            if k > 0 && !refactor_coarsest {
-                continue;
+            let key = DenseKey::of(lv.dx, c);
+            if k > 0 && ll.dense_key.is_some_and(|f| f.serves(&key)) {
+                kept = true;
+            } else {
+                factor_coarsest(lv, ll, c);
             }
-            let dense = ll
-                .dense
-                .as_mut()
-                .expect("the coarsest grid of a solve has a dense Jacobian");
-            dense.assemble(&ll.lin, lv.dx, c.elastic);
-            dense.factor();
         } else {
             ll.smoother
                 .prepare(lv, &ll.lin, c.elastic, cp.switch, ll.switch_scale);
@@ -140,6 +141,53 @@ pub(crate) fn prepare(
                 *h |= *s;
             }
         }
+    }
+    kept
+}
+
+/// Assembles and factors the dense Jacobian of the coarsest grid `lv` at its linearisation.
+pub(crate) fn factor_coarsest(lv: &Level, ll: &mut LinearLevel, c: &Coefficients) {
+    let dense = ll
+        .dense
+        .as_mut()
+        .expect("the coarsest grid of a solve has a dense Jacobian");
+    dense.assemble(&ll.lin, lv.dx, c.elastic);
+    dense.factor();
+    ll.dense_key = Some(DenseKey::of(lv.dx, c));
+}
+
+/// The largest relative change of the grid spacing (and so of the elastic kernel) since the
+/// coarsest grid's factorisation at which its factors are still used.
+const DENSE_SPACING_CHANGE: f64 = 0.02;
+
+/// The FGMRES iterations of a linear solve above which the coarsest grid's factors are taken
+/// as stale and are renewed at the next Newton step. With fresh factors a step takes one or
+/// two iterations.
+pub(crate) const STALE_ITERATIONS: usize = 3;
+
+/// What the coarsest grid's factors were made for: its spacing, the direction of
+/// entrainment (the upwind side of the wedge) and whether the surfaces deflect.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct DenseKey {
+    dx: f64,
+    upwind: f64,
+    elastic: bool,
+}
+
+impl DenseKey {
+    fn of(dx: f64, c: &Coefficients) -> Self {
+        Self {
+            dx,
+            upwind: c.u.signum(),
+            elastic: c.elastic,
+        }
+    }
+
+    /// Whether factors made for `self` serve `other`.
+    fn serves(&self, other: &Self) -> bool {
+        (self.dx - other.dx).abs() <= DENSE_SPACING_CHANGE * other.dx
+            && self.upwind == other.upwind
+            && self.elastic == other.elastic
     }
 }
 

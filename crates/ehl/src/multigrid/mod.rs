@@ -10,7 +10,10 @@
 //!   interpolation of the coarser solution, each to a fraction of its own discretisation error
 //!   (measured by the change of the central film from the coarser grid), then on the finest
 //!   grid to the tolerance (below). Every grid of the hierarchy is `n_k = 2^k (n_0 − 1) + 1`
-//!   nodes on the same domain.
+//!   nodes on the same domain. From a close start (a time level started from the
+//!   extrapolation of the previous ones) the Newton steps are taken on the finest grid alone,
+//!   and if they have not converged after a given number, an FMG pass from the start
+//!   (injected to the coarser grids) and Newton steps on the finest grid follow.
 //! - **Newton step.** At the current state the held nodes are found (cavitated, the equation
 //!   not asking for pressure), the equations are linearised (`crate::problem::linearise`)
 //!   and the correction `(δP, δH₀)` of `A z = r` is found by FGMRES preconditioned by multigrid
@@ -300,6 +303,8 @@ pub(crate) struct Hierarchy {
     p_save: Vec<f64>,
     h0_save: f64,
     p_ls: Vec<f64>,
+    /// The finest-grid pressure at the start of [`Self::iterate_escalating`].
+    p_start: Vec<f64>,
     /// The last line search: the step length kept and whether the merit rose.
     last_step: (f64, bool),
     /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
@@ -402,6 +407,7 @@ impl Hierarchy {
             p_save: vec![0.0; nodes],
             h0_save: 0.0,
             p_ls: vec![0.0; nodes],
+            p_start: vec![0.0; nodes],
             last_step: (0.0, false),
             coarsest,
         })
@@ -522,6 +528,20 @@ impl Hierarchy {
         opts: &MultigridOptions,
     ) -> Result<SolveInfo, EhlError> {
         self.reset_work();
+        self.fmg_pass(c, fluid, target, start, opts);
+        self.finish(c, fluid, opts, Outcome::default())
+    }
+
+    /// The FMG pass of [`Self::solve_fmg`] up to (not including) the Newton steps on the
+    /// finest grid, whose state it leaves interpolated from the next coarser grid.
+    fn fmg_pass(
+        &mut self,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+        target: f64,
+        start: FmgStart,
+        opts: &MultigridOptions,
+    ) {
         let nl = self.levels.len();
         // The coarse problems: the right-hand side (a point value of a smooth function: the
         // time derivative's history) at their own nodes.
@@ -571,25 +591,56 @@ impl Hierarchy {
         if ks < nl - 1 {
             self.interpolate_up(nl - 1, c, fluid);
         }
-        self.finish(c, fluid, opts)
     }
 
-    /// Newton–multigrid steps on the finest grid from its current state until converged.
-    pub fn iterate(
+    /// From a close start: Newton–multigrid steps on the finest grid alone, at most
+    /// `finest_steps` of them; if they have not converged by then, a full-multigrid pass from
+    /// the start (injected to the coarser grids, [`FmgStart::Current`]) and Newton steps on
+    /// the finest grid to the tolerances. The returned counts are those of both. (The pass
+    /// starts from the start, not from the state the steps reached: steps that creep can leave
+    /// a state the coarse grids do not improve.)
+    pub fn iterate_escalating(
         &mut self,
         c: &Coefficients,
         fluid: &dyn Fluid,
         opts: &MultigridOptions,
+        finest_steps: usize,
     ) -> Result<SolveInfo, EhlError> {
         self.reset_work();
-        self.finish(c, fluid, opts)
+        let k = self.levels.len() - 1;
+        let n = self.levels[k].n;
+        self.p_start[..n].copy_from_slice(&self.levels[k].p);
+        let h0_start = self.levels[k].h0;
+        let stop = Stop {
+            max_iter: finest_steps.min(opts.max_iterations),
+            tolerance: opts.tolerance,
+            film_tolerance: opts.film_tolerance,
+            coarser_central_film: None,
+        };
+        let first = self.newton_mg(k, c, fluid, opts, &stop);
+        if first.converged {
+            return self.report(first, opts);
+        }
+        let lv = &mut self.levels[k];
+        lv.p.copy_from_slice(&self.p_start[..n]);
+        lv.h0 = h0_start;
+        lv.update(c, fluid);
+        let start = FmgStart::Current {
+            central_film: self.central_film(),
+        };
+        let target = self.finest().load_target;
+        self.fmg_pass(c, fluid, target, start, opts);
+        self.finish(c, fluid, opts, first)
     }
 
+    /// Newton steps on the finest grid to the tolerances after `prior` (steps already taken
+    /// on the finest grid in this solve, counted in the result).
     fn finish(
         &mut self,
         c: &Coefficients,
         fluid: &dyn Fluid,
         opts: &MultigridOptions,
+        prior: Outcome,
     ) -> Result<SolveInfo, EhlError> {
         let k = self.levels.len() - 1;
         let stop = Stop {
@@ -598,7 +649,23 @@ impl Hierarchy {
             film_tolerance: opts.film_tolerance,
             coarser_central_film: None,
         };
-        let out = self.newton_mg(k, c, fluid, opts, &stop);
+        let mut out = self.newton_mg(k, c, fluid, opts, &stop);
+        if prior.iterations > 0 {
+            out.iterations += prior.iterations;
+            out.cycles += prior.cycles;
+            out.watchdog_steps += prior.watchdog_steps;
+            let mut history = prior.history;
+            history.append(&mut out.history);
+            out.history = history;
+            let mut steps = prior.steps;
+            steps.append(&mut out.steps);
+            out.steps = steps;
+        }
+        self.report(out, opts)
+    }
+
+    /// The result of a solve whose finest-grid Newton steps did `out`.
+    fn report(&self, out: Outcome, opts: &MultigridOptions) -> Result<SolveInfo, EhlError> {
         let info = SolveInfo {
             nodes: self.nodes(),
             levels: self.levels.len(),
@@ -678,7 +745,7 @@ impl Hierarchy {
             self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
             self.extend_free_boundaries(k, c, fluid);
             let merit0 = self.levels[k].merit(c);
-            let rep = self.newton_direction(k, c, fluid, &cp, opts, it == 0);
+            let rep = self.newton_direction(k, c, fluid, &cp, opts);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
@@ -771,8 +838,7 @@ impl Hierarchy {
     }
 
     /// The Newton correction `self.z` of grid `k` at its current state (held set,
-    /// linearisation, row weights and the multigrid-preconditioned linear solve; `refactor`:
-    /// the coarsest grid's dense factors anew).
+    /// linearisation, row weights and the multigrid-preconditioned linear solve).
     fn newton_direction(
         &mut self,
         k: usize,
@@ -780,22 +846,22 @@ impl Hierarchy {
         fluid: &dyn Fluid,
         cp: &CycleParams,
         opts: &MultigridOptions,
-        refactor: bool,
     ) -> linear::LinearReport {
         let n = self.levels[k].n;
         self.set_held(k, c);
-        // The linear solves run over grids `c0 ..= k`; the coarsest grid's dense factors
-        // are those of the solve's first step (a preconditioner, which FGMRES does not
-        // need exact; at 129 nodes the factorisation is the costliest part of a step).
+        // The linear solves run over grids `c0 ..= k`. Below a finer grid, the coarsest
+        // grid's dense factors are kept from step to step, grid to grid of the FMG and level
+        // to level of a transient run, while the spacing stays and they keep the linear
+        // solves short: there they are part of a preconditioner, which FGMRES does not need
+        // exact, and at 129 nodes their factorisation is the costliest part of a step.
         let c0 = self.coarsest.min(k);
-        linear::prepare(
+        let kept = linear::prepare(
             &mut self.levels[c0..],
             &mut self.lins[c0..],
             k - c0,
             c,
             fluid,
             cp,
-            refactor,
         );
         let lv = &self.levels[k];
         let held = &self.lins[k].lin.held;
@@ -815,6 +881,33 @@ impl Hierarchy {
         self.rhs[n] = lv.load_target - lv.load();
         let wl = 1.0 / lv.load_target.abs().max(1e-300);
         self.load_weight = wl;
+        let mut rep = self.linear_solve(k, c0, c, cp, opts);
+        let failed = rep.reduction.is_nan() || rep.reduction > opts.linear_tolerance;
+        if kept && failed {
+            // Kept factors that no longer precondition: anew, and the solve again.
+            linear::factor_coarsest(&self.levels[c0], &mut self.lins[c0], c);
+            let again = self.linear_solve(k, c0, c, cp, opts);
+            rep = linear::LinearReport {
+                iterations: rep.iterations + again.iterations,
+                reduction: again.reduction,
+            };
+        } else if kept && rep.iterations > linear::STALE_ITERATIONS {
+            self.lins[c0].dense_key = None;
+        }
+        rep
+    }
+
+    /// The multigrid-preconditioned solve of the Newton system of grid `k` (`self.rhs` into
+    /// `self.z`) over grids `c0 ..= k`.
+    fn linear_solve(
+        &mut self,
+        k: usize,
+        c0: usize,
+        c: &Coefficients,
+        cp: &CycleParams,
+        opts: &MultigridOptions,
+    ) -> linear::LinearReport {
+        let n = self.levels[k].n;
         linear::solve(
             &mut self.levels[c0..],
             &mut self.lins[c0..],
@@ -824,7 +917,7 @@ impl Hierarchy {
             cp,
             &self.rhs[..n + 1],
             &mut self.z[..n + 1],
-            (&self.weights[..n], wl),
+            (&self.weights[..n], self.load_weight),
             opts.linear_tolerance,
         )
     }
@@ -878,9 +971,8 @@ impl Hierarchy {
             && lv.load() >= LEAST_LOAD * lv.load_target
             && lv.merit(c).is_finite()
         {
-            for j in 0..steps {
-                // The full step moved the state: the coarsest factors anew at its first step.
-                let rep = self.newton_direction(k, c, fluid, cp, opts, j == 0);
+            for _ in 0..steps {
+                let rep = self.newton_direction(k, c, fluid, cp, opts);
                 w.cycles += rep.iterations;
                 w.steps += 1;
                 if !self.line_search(k, c, fluid, tolerance) {
