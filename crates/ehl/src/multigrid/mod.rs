@@ -1253,3 +1253,83 @@ fn fmg_start_level(levels: &[Level], h_central_guess: f64) -> usize {
 fn film_triple(lv: &Level) -> [f64; 3] {
     [lv.h0, interp_at(&lv.x, &lv.h, 0.0), lv.min_film()]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{LineContact, paper_e_prime};
+    use crate::lubricant::Lubricant;
+    use crate::steady::{Scales, auto_domain, central_film_guess};
+
+    /// The steady problem of Moes (M, L) on `nodes` nodes: hierarchy, coefficients, fluid and
+    /// the estimated central film.
+    fn problem(
+        m: f64,
+        l: f64,
+        nodes: usize,
+    ) -> (Hierarchy, Coefficients, crate::lubricant::Rheology, f64) {
+        let lub = Lubricant::paper();
+        let e = paper_e_prime();
+        let contact = LineContact::from_moes(m, l, 0.02, e, lub.eta0, lub.alpha(), 1.0).unwrap();
+        let scales = Scales::new(&contact, &lub, contact.entrainment_speed);
+        let guess = central_film_guess(scales.moes_m, scales.moes_l, true);
+        let (xa, xb) = auto_domain(guess, contact.radius / contact.hertz_half_width());
+        let c = Coefficients {
+            lambda: scales.lambda,
+            u: 1.0,
+            squeeze: 0.0,
+            curvature: 1.0,
+            p_h: scales.p_h,
+            film_scale: scales.film_scale(),
+            u_s: 0.0,
+            wedge: crate::problem::WedgeOrder::Second,
+            elastic: true,
+            asperity: None,
+        };
+        let h = Hierarchy::new(nodes, xa, xb, None, 24).unwrap();
+        (h, c, lub.rheology(), guess)
+    }
+
+    /// A warm start that the finest grid alone does not converge from within its allowance
+    /// gets the full-multigrid pass from the start and reaches the discrete solution of a
+    /// solve from scratch (central and minimum film within 1e-5 of themselves; both solves
+    /// stop at a film error of 1e-6), and the counts include the finest-grid steps taken
+    /// before the pass. From the converged solution the finest grid alone converges at once
+    /// (at most 2 Newton steps, the least the film-change test needs) with no pass.
+    #[test]
+    fn a_warm_start_escalates_to_the_full_multigrid_pass() {
+        let opts = MultigridOptions::default();
+        let (mut h, c, fluid, guess) = problem(20.0, 10.0, 513);
+        let start = FmgStart::Hertzian {
+            central_film: guess,
+        };
+        let reference = h
+            .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
+            .unwrap();
+        let films = film_triple(h.finest());
+        let p_solution = h.p().to_vec();
+        let h0 = h.h0();
+
+        // From the converged solution: the finest grid alone.
+        h.set_state(&p_solution, h0, &c, &fluid);
+        let close = h.iterate_escalating(&c, &fluid, &opts, 3).unwrap();
+        assert!(close.iterations <= 2, "{close:?}");
+
+        // From the solution with the film constant and the pressure disturbed: one finest
+        // step allowed, then the pass.
+        let disturbed: Vec<f64> = p_solution.iter().map(|p| 0.9 * p).collect();
+        h.set_state(&disturbed, h0 * 1.3, &c, &fluid);
+        let first = h.finest().merit(&c);
+        let info = h.iterate_escalating(&c, &fluid, &opts, 1).unwrap();
+        let again = film_triple(h.finest());
+        eprintln!(
+            "reference {} steps; from the solution {} steps; from a start of merit {first:.2e}: {} finest steps (1 before the pass), films {again:?} vs {films:?}",
+            reference.iterations, close.iterations, info.iterations
+        );
+        assert!(info.converged);
+        assert!(info.iterations >= 2 && info.steps.len() == info.iterations);
+        for (a, b) in again.iter().zip(&films).skip(1) {
+            assert!((a / b - 1.0).abs() < 1e-5, "{again:?} vs {films:?}");
+        }
+    }
+}
