@@ -9,7 +9,8 @@
 //! the domain in Hertzian half-widths (default `auto`, the steady solver's choice; `-100,100`
 //! for a wide domain). Options: `ms=…`, `ls=…` (comma lists of the map's M and L), `maxm=M`
 //! (the largest M solved on each grid: the cells above it are skipped, e.g. M ≤ 200 at 65537
-//! nodes), `tol=`, `ftol=` (the tolerances), `wd=` (the watchdog's largest number of Newton
+//! nodes), `tol=`, `ftol=` (the tolerances), `pre=`, `post=` (the relaxation sweeps before
+//! and after the coarse-grid correction), `wd=` (the watchdog's largest number of Newton
 //! steps, 0 for none) and `steps=1` (after each grid's table, the Newton
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
 //! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
@@ -69,6 +70,8 @@ fn main() {
                 "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
                 "tol" => opts.multigrid.tolerance = v.parse().expect("number"),
                 "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
+                "pre" => opts.multigrid.pre_sweeps = v.parse().expect("count"),
+                "post" => opts.multigrid.post_sweeps = v.parse().expect("count"),
                 _ => panic!("unknown option {k}"),
             }
         } else if i == 0 {
