@@ -10,10 +10,14 @@
 //! 2. the residual, restricted by full weighting to the coarser grid (held coarse rows zero),
 //!    and the load residual, a scalar, passed on as it is;
 //! 3. γ cycles on the coarser grid from zero; on the coarsest grid the bordered system is
-//!    solved exactly (dense LU, [`crate::newton::DenseJacobian`]), which is where the film
-//!    constant is found. The coarsest grid of a solve is the first that resolves the Hertz
-//!    zone (`super::COARSEST_SPACING`): a correction from a grid on which the contact is a
-//!    node or two does not reduce the fine error, and the cycles would only converge slowly;
+//!    solved by dense LU ([`crate::newton::DenseJacobian`]), which is where the film
+//!    constant is found. The factors are those of the step's linearisation or of an earlier
+//!    step's (on this grid or a coarser one of the FMG, or at an earlier time level), while
+//!    they keep the FGMRES solves short ([`DenseKey`], [`STALE_ITERATIONS`]): the cycle is a
+//!    preconditioner, which need not be exact. The
+//!    coarsest grid of a solve is the first that resolves the Hertz zone
+//!    (`super::COARSEST_SPACING`): a correction from a grid on which the contact is a node
+//!    or two does not reduce the fine error, and the cycles would only converge slowly;
 //! 4. the correction interpolated linearly to the pressurised fine nodes, `δH₀` added as it is;
 //! 5. ν₂ sweeps.
 //!
