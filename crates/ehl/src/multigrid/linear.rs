@@ -111,6 +111,7 @@ pub(crate) fn prepare(
     cp: &CycleParams,
 ) -> bool {
     let mut kept = false;
+    let finest = k + 1 == levels.len();
     lins[k].lin.compute(&levels[k], c);
     for j in (0..=k).rev() {
         if j < k {
@@ -131,11 +132,11 @@ pub(crate) fn prepare(
         let lv = &levels[j];
         let ll = &mut lins[j];
         if j == 0 {
-            let key = DenseKey::of(lv.dx, c);
+            let key = DenseKey::of(lv.dx, finest, c);
             if k > 0 && ll.dense_key.is_some_and(|f| f.serves(&key)) {
                 kept = true;
             } else {
-                factor_coarsest(lv, ll, c);
+                factor_coarsest(lv, ll, c, finest);
             }
         } else {
             ll.smoother
@@ -149,15 +150,16 @@ pub(crate) fn prepare(
     kept
 }
 
-/// Assembles and factors the dense Jacobian of the coarsest grid `lv` at its linearisation.
-pub(crate) fn factor_coarsest(lv: &Level, ll: &mut LinearLevel, c: &Coefficients) {
+/// Assembles and factors the dense Jacobian of the coarsest grid `lv` at its linearisation,
+/// for a Newton step on the finest grid of the hierarchy or not (`finest`).
+pub(crate) fn factor_coarsest(lv: &Level, ll: &mut LinearLevel, c: &Coefficients, finest: bool) {
     let dense = ll
         .dense
         .as_mut()
         .expect("the coarsest grid of a solve has a dense Jacobian");
     dense.assemble(&ll.lin, lv.dx, c.elastic);
     dense.factor();
-    ll.dense_key = Some(DenseKey::of(lv.dx, c));
+    ll.dense_key = Some(DenseKey::of(lv.dx, finest, c));
 }
 
 /// The largest relative change of the grid spacing (and so of the elastic kernel) since the
@@ -169,19 +171,23 @@ const DENSE_SPACING_CHANGE: f64 = 0.02;
 /// two iterations.
 pub(crate) const STALE_ITERATIONS: usize = 3;
 
-/// What the coarsest grid's factors were made for: its spacing, the direction of
-/// entrainment (the upwind side of the wedge) and whether the surfaces deflect.
+/// What the coarsest grid's factors were made for: its spacing, whether the step was on the
+/// finest grid of the hierarchy (the coarser grids of an FMG start share factors, the finest
+/// grid gets its own), the direction of entrainment (the upwind side of the wedge) and
+/// whether the surfaces deflect.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct DenseKey {
     dx: f64,
+    finest: bool,
     upwind: f64,
     elastic: bool,
 }
 
 impl DenseKey {
-    fn of(dx: f64, c: &Coefficients) -> Self {
+    fn of(dx: f64, finest: bool, c: &Coefficients) -> Self {
         Self {
             dx,
+            finest,
             upwind: c.u.signum(),
             elastic: c.elastic,
         }
@@ -190,6 +196,7 @@ impl DenseKey {
     /// Whether factors made for `self` serve `other`.
     fn serves(&self, other: &Self) -> bool {
         (self.dx - other.dx).abs() <= DENSE_SPACING_CHANGE * other.dx
+            && self.finest == other.finest
             && self.upwind == other.upwind
             && self.elastic == other.elastic
     }

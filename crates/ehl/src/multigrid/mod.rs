@@ -889,7 +889,8 @@ impl Hierarchy {
         let failed = rep.reduction.is_nan() || rep.reduction > opts.linear_tolerance;
         if kept && failed {
             // Kept factors that no longer precondition: anew, and the solve again.
-            linear::factor_coarsest(&self.levels[c0], &mut self.lins[c0], c);
+            let finest = k + 1 == self.levels.len();
+            linear::factor_coarsest(&self.levels[c0], &mut self.lins[c0], c, finest);
             let again = self.linear_solve(k, c0, c, cp, opts);
             rep = linear::LinearReport {
                 iterations: rep.iterations + again.iterations,
