@@ -854,10 +854,11 @@ impl Hierarchy {
         let n = self.levels[k].n;
         self.set_held(k, c);
         // The linear solves run over grids `c0 ..= k`. Below a finer grid, the coarsest
-        // grid's dense factors are kept from step to step, grid to grid of the FMG and level
-        // to level of a transient run, while the spacing stays and they keep the linear
-        // solves short: there they are part of a preconditioner, which FGMRES does not need
-        // exact, and at 129 nodes their factorisation is the costliest part of a step.
+        // grid's dense factors are kept from step to step, shared by the coarser grids of the
+        // FMG (the finest grid gets its own) and kept from level to level of a transient run,
+        // while the spacing stays and they keep the linear solves short: there they are part
+        // of a preconditioner, which FGMRES does not need exact, and at 129 nodes their
+        // factorisation is the costliest part of a step.
         let c0 = self.coarsest.min(k);
         let kept = linear::prepare(
             &mut self.levels[c0..],
