@@ -1301,7 +1301,7 @@ mod tests {
     /// solve from scratch (central and minimum film within 1e-5 of themselves; both solves
     /// stop at a film error of 1e-6), and the counts include the finest-grid steps taken
     /// before the pass. From the converged solution the finest grid alone converges at once
-    /// (at most 2 Newton steps, the least the film-change test needs) with no pass.
+    /// (at most 2 Newton steps; measured 1) with no pass.
     #[test]
     fn a_warm_start_escalates_to_the_full_multigrid_pass() {
         let opts = MultigridOptions::default();
