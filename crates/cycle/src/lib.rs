@@ -37,9 +37,8 @@
 //! # Work and progress
 //! The quasi-steady solves, the transient run and the companion runs are independent: they
 //! run on their own threads.
-//! The quasi-steady solves go in chunks (each warm-started from the level before the chunk) so
-//! that [`Progress`] can be reported; the transient reports each level as it finishes
-//! ([`ehl::solve_transient_observed`]).
+//! Both the quasi-steady solves and the transient run report each level as it finishes
+//! ([`ehl::solve_quasi_steady_observed`], [`ehl::solve_transient_observed`]).
 
 pub mod friction;
 
@@ -449,9 +448,6 @@ pub fn run_cycle_with(
     result
 }
 
-/// Quasi-steady levels per progress report.
-const CHUNK: usize = 12;
-
 /// The coupling on its own: the three film predictions through a given contact history (rows
 /// with load ≤ 0 or radius ≤ 0 are angles without contact; the rows in contact must be
 /// contiguous for the transient run to be meaningful, which separation checks guarantee).
@@ -576,7 +572,7 @@ pub fn run_history(
                 .map(|c| s.spawn(move || ehl::solve_quasi_steady(levels_ref, e, lubricant, c)));
             let t = Instant::now();
             let steady = if opts.quasi_steady {
-                quasi_steady_chunked(&levels, e, lubricant, base, progress)
+                quasi_steady_observed(&levels, e, lubricant, base, progress)
             } else {
                 Vec::new()
             };
@@ -770,27 +766,16 @@ fn revolution_energy(
     valvetrain::torque::energy_per_revolution(&torques, omega).ok()
 }
 
-/// The quasi-steady solves in chunks of [`CHUNK`] levels, each chunk warm-started by solving
-/// the level before it first (its result discarded), reporting progress after each chunk.
-fn quasi_steady_chunked(
+/// The quasi-steady solves, reporting progress after each level.
+fn quasi_steady_observed(
     levels: &[TimeLevel],
     e_prime: f64,
     lubricant: &Lubricant,
     opts: &TransientOptions,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Vec<Result<StepResult, EhlError>> {
-    let mut out = Vec::with_capacity(levels.len());
-    let mut start = 0;
-    while start < levels.len() {
-        let end = (start + CHUNK).min(levels.len());
-        let from = start.saturating_sub(1);
-        let part = ehl::solve_quasi_steady(&levels[from..end], e_prime, lubricant, opts);
-        out.extend(part.into_iter().skip(start - from));
-        start = end;
-        progress(Progress::QuasiSteady {
-            done: end,
-            total: levels.len(),
-        });
-    }
-    out
+    let total = levels.len();
+    ehl::solve_quasi_steady_observed(levels, e_prime, lubricant, opts, &mut |k| {
+        progress(Progress::QuasiSteady { done: k + 1, total })
+    })
 }

@@ -47,5 +47,6 @@ pub use problem::WedgeOrder;
 pub use steady::{Domain, Solver, SteadyOptions, SteadySolution, solve_steady};
 pub use transient::{
     Start, StepResult, TimeLevel, TimeScheme, TransientDomain, TransientError, TransientOptions,
-    TransientRun, solve_quasi_steady, solve_transient, solve_transient_observed,
+    TransientRun, solve_quasi_steady, solve_quasi_steady_observed, solve_transient,
+    solve_transient_observed,
 };

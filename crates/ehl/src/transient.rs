@@ -1386,6 +1386,18 @@ pub fn solve_quasi_steady(
     lubricant: &Lubricant,
     opts: &TransientOptions,
 ) -> Vec<Result<StepResult, EhlError>> {
+    solve_quasi_steady_observed(levels, e_prime, lubricant, opts, &mut |_| {})
+}
+
+/// [`solve_quasi_steady`], calling `observe(k)` after each level `k` (0-based), solved or not,
+/// e.g. for a progress bar.
+pub fn solve_quasi_steady_observed(
+    levels: &[TimeLevel],
+    e_prime: f64,
+    lubricant: &Lubricant,
+    opts: &TransientOptions,
+    observe: &mut dyn FnMut(usize),
+) -> Vec<Result<StepResult, EhlError>> {
     let elastic = opts.elasticity == Elasticity::Elastic;
     let rheo = lubricant.rheology();
     let domain_for = |h_central: f64, u: f64, r_over_b: f64| match opts.domain {
@@ -1416,11 +1428,12 @@ pub fn solve_quasi_steady(
     let mut p_old_buf = vec![0.0; opts.nodes];
     let mut x_buf = vec![0.0; opts.nodes];
     let mut work = TractionWork::default();
-    for lvl in levels {
+    for (k, lvl) in levels.iter().enumerate() {
         let contact = match LineContact::new(lvl.load_per_length, lvl.radius, lvl.u_e, e_prime) {
             Ok(c) => c,
             Err(e) => {
                 out.push(Err(e));
+                observe(k);
                 continue;
             }
         };
@@ -1430,6 +1443,7 @@ pub fn solve_quasi_steady(
                 0.0,
                 "non-zero: no steady film without entrainment",
             )));
+            observe(k);
             continue;
         }
         let b = contact.hertz_half_width();
@@ -1525,6 +1539,7 @@ pub fn solve_quasi_steady(
                 older = None;
             }
         }
+        observe(k);
     }
     out
 }

@@ -118,6 +118,57 @@ fn constant_conditions_give_the_steady_film() {
     }
 }
 
+/// The observed quasi-steady solve reports every level once, in order, including one with
+/// no steady solution (`u_e = 0`), and gives the films of the plain solve; each of its films
+/// matches a steady solve of the same contact on the same domain rule to 1e-4 (the solver's
+/// film tolerance is 1e-6 of the film).
+#[test]
+fn observed_quasi_steady_reports_every_level() {
+    let (lub, ep) = paper_like();
+    let levels: Vec<TimeLevel> = [
+        (1.5e5, 0.02, 2.0),
+        (1.6e5, 0.021, 1.8),
+        (1.6e5, 0.021, 0.0),
+        (1.7e5, 0.022, 1.6),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(k, &(w, r, u))| TimeLevel {
+        t: k as f64 * 1e-4,
+        load_per_length: w,
+        radius: r,
+        u_e: u,
+        u_s: 0.0,
+    })
+    .collect();
+    let opts = TransientOptions::default().with_nodes(257);
+    let mut seen = Vec::new();
+    let observed =
+        ehl::solve_quasi_steady_observed(&levels, ep, &lub, &opts, &mut |k| seen.push(k));
+    assert_eq!(seen, vec![0, 1, 2, 3]);
+    let plain = ehl::solve_quasi_steady(&levels, ep, &lub, &opts);
+    assert!(observed[2].is_err() && plain[2].is_err());
+    for k in [0, 1, 3] {
+        let (a, b) = (observed[k].as_ref().unwrap(), plain[k].as_ref().unwrap());
+        assert_eq!(a.h_min, b.h_min, "level {k}");
+        let lv = levels[k];
+        let c = LineContact::new(lv.load_per_length, lv.radius, lv.u_e, ep).unwrap();
+        let steady = solve_steady(&c, &lub, &{
+            let mut o = SteadyOptions::default();
+            o.nodes = 257;
+            o
+        })
+        .unwrap();
+        let rel = (a.h_min / steady.summary.h_min - 1.0).abs();
+        assert!(
+            rel < 1e-4,
+            "level {k}: quasi-steady {} vs steady {} ({rel:e})",
+            a.h_min,
+            steady.summary.h_min
+        );
+    }
+}
+
 /// A contact at constant physical conditions on a grid rescaled every level (±8 %) produces no
 /// spurious squeeze: the film stays at its steady value (0.2 %).
 #[test]
