@@ -230,6 +230,15 @@ fn residual(lv: &mut Level, ll: &mut LinearLevel, c: &Coefficients) {
     ll.res_load = ll.b_load - load;
 }
 
+/// [`residual`] at `v = 0, w = 0`: the right-hand side (held rows and the ends included, where
+/// the product vanishes too).
+fn residual_at_zero(n: usize, ll: &mut LinearLevel) {
+    ll.res[..n].copy_from_slice(&ll.b[..n]);
+    ll.res[0] = 0.0;
+    ll.res[n - 1] = 0.0;
+    ll.res_load = ll.b_load;
+}
+
 /// The factor by which one sweep may multiply the weighted residual before its step is
 /// shortened (a smoother need not lower the residual, but a large growth is a breakdown).
 const SWEEP_GROWTH: f64 = 4.0;
@@ -304,7 +313,10 @@ fn cycle(
         ll.v[n - 1] = 0.0;
         return;
     }
-    residual(&mut levels[k], &mut lins[k], c);
+    // Every cycle starts from `v = 0, w = 0` (the preconditioner's and the coarse grids'
+    // corrections), where the residual is the right-hand side itself.
+    debug_assert!(lins[k].w == 0.0 && lins[k].v.iter().all(|v| *v == 0.0));
+    residual_at_zero(levels[k].n, &mut lins[k]);
     for _ in 0..cp.pre {
         smooth(&mut levels[k], &mut lins[k], c, cp);
     }
@@ -448,9 +460,20 @@ pub(crate) fn solve(
             let ll = &mut lins[k];
             krylov.pre[j][..n].copy_from_slice(&ll.v);
             krylov.pre[j][n] = ll.w;
-            let load = ll.lin.apply(&mut levels[k], c, &ll.v, ll.w, &mut ll.out);
-            krylov.av[..n].copy_from_slice(&ll.out);
-            krylov.av[n] = load;
+            if k > 0 {
+                // `A v = b − res`: a cycle keeps its residual up to date (each sweep subtracts
+                // the product it applied), so the product needs no evaluation of its own.
+                for ((a, b), r) in krylov.av[..n].iter_mut().zip(&ll.b).zip(&ll.res) {
+                    *a = b - r;
+                }
+                krylov.av[0] = 0.0;
+                krylov.av[n - 1] = 0.0;
+                krylov.av[n] = ll.b_load - ll.res_load;
+            } else {
+                let load = ll.lin.apply(&mut levels[k], c, &ll.v, ll.w, &mut ll.out);
+                krylov.av[..n].copy_from_slice(&ll.out);
+                krylov.av[n] = load;
+            }
         }
         // Modified Gram–Schmidt.
         let av = &mut krylov.av[..len];
