@@ -224,9 +224,10 @@ pub struct TransientOptions {
     /// Multigrid options (also the tolerances of the Newton solver); default
     /// [`MultigridOptions::transient`].
     pub multigrid: MultigridOptions,
-    /// Largest relative change of the load, the radius or the Hertzian half-width over one
-    /// internal sub-step: a time level whose conditions change more than this from the
-    /// previous one is reached in equal sub-steps (at most [`MAX_SUBSTEPS`]); 0 never
+    /// Relative change of the load, the radius or the Hertzian half-width per internal
+    /// sub-step: a time level whose conditions change by a factor `r > 1 + max_substep_change`
+    /// from the previous one is reached in `⌈ln r / ln(1 + max_substep_change)⌉` sub-steps
+    /// equal in time, the conditions interpolated linearly (at most [`MAX_SUBSTEPS`]); 0 never
     /// sub-steps.
     pub max_substep_change: f64,
     /// Start-up.
@@ -313,10 +314,14 @@ pub struct StepResult {
     pub residual: f64,
     /// Estimated algebraic error of the films, relative to the minimum film.
     pub film_error: f64,
-    /// Newton steps of the level.
+    /// Newton steps of the level, its internal sub-steps' included.
     pub iterations: usize,
-    /// Multigrid cycles of the level (Newton: its steps).
+    /// Multigrid cycles of the level (Newton: its steps), its internal sub-steps' included.
     pub cycles: usize,
+    /// Solves that reached the level: 1, or the number of internal sub-steps
+    /// ([`TransientOptions::max_substep_change`]). The residual, the errors and `converged`
+    /// are those of the last.
+    pub substeps: usize,
     /// Whether the level converged.
     pub converged: bool,
     /// Hertzian half-width of the level (m).
@@ -861,12 +866,18 @@ pub fn solve_transient_observed(
                 },
             )
         };
+        // Internal sub-steps where the contact changes fast
+        // (`TransientOptions::max_substep_change`).
+        let n_sub = if k == 0 {
+            1
+        } else {
+            substeps(&levels[k - 1], lvl, opts.max_substep_change)
+        };
         let (info, coeffs) = if k == 0 {
             st.start(lvl).map_err(|e| step_failed(run.clone(), e))?
         } else {
-            // Internal sub-steps where the contact changes fast (module docs).
             let prev = &levels[k - 1];
-            let n_sub = substeps(prev, lvl, opts.max_substep_change);
+            let (mut iterations, mut cycles) = (0, 0);
             let mut out = None;
             for s in 1..=n_sub {
                 let sub = if s == n_sub {
@@ -875,18 +886,23 @@ pub fn solve_transient_observed(
                     interpolate(prev, lvl, s as f64 / n_sub as f64)
                 };
                 let r = st.step(&sub).map_err(|e| step_failed(run.clone(), e))?;
+                iterations += r.0.iterations;
+                cycles += r.0.cycles;
                 if s < n_sub {
                     st.remember(&sub, &r.1);
                 }
                 out = Some(r);
             }
-            out.expect("at least one sub-step")
+            let (mut info, sc) = out.expect("at least one sub-step");
+            info.iterations = iterations;
+            info.cycles = cycles;
+            (info, sc)
         };
         // Record.
         let view = st.solver.level();
         let (b, p_h, r) = (coeffs.b, coeffs.p_h_pa, lvl.radius);
         let film_scale = b * b / r;
-        run.steps.push(step_result(
+        let mut result = step_result(
             &view,
             lvl,
             coeffs.c.u,
@@ -895,7 +911,9 @@ pub fn solve_transient_observed(
             opts.traction
                 .as_ref()
                 .map(|m| (m, lubricant.eta0, &mut work)),
-        ));
+        );
+        result.substeps = n_sub;
+        run.steps.push(result);
         if opts.keep_all_profiles || opts.profiles_at.contains(&k) {
             run.profiles.push(Profile {
                 level: k,
@@ -921,8 +939,12 @@ struct LevelScales {
     p_h_pa: f64,
 }
 
-/// The number of equal internal sub-steps from `a` to `b`: enough that no sub-step changes
-/// the load, the radius or the Hertzian half-width by more than a factor `1 + max_change`.
+/// The number of equal internal sub-steps from `a` to `b`: `⌈ln(ratio)/ln(1 + max_change)⌉`
+/// for the largest ratio of the load, the radius or the Hertzian half-width, so that the
+/// sub-steps would change them by at most `1 + max_change` each if the change were
+/// geometric. (The sub-steps are linear in time, which follows a load rising from almost
+/// nothing at the start of an event better than a geometric path: their first change is then
+/// larger.)
 fn substeps(a: &TimeLevel, b: &TimeLevel, max_change: f64) -> usize {
     if !(max_change > 0.0 && max_change.is_finite()) {
         return 1;
@@ -1281,6 +1303,7 @@ fn step_result(
         film_error: info.film_error,
         iterations: info.iterations,
         cycles: info.cycles,
+        substeps: 1,
         converged: info.converged,
         b,
         p_h,

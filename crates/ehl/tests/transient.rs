@@ -169,6 +169,52 @@ fn observed_quasi_steady_reports_every_level() {
     }
 }
 
+/// A level whose load rises by 35 % from the previous one is reached in internal sub-steps
+/// (⌈ln 1.35 / ln 1.1⌉ = 4 of them, equal in time, the load linear). The level reports them,
+/// and counts the Newton steps and cycles of all of them: the same counts, and the same film
+/// (to 1e-9), as a history that lists the four intermediate conditions as levels of their own
+/// (none of which is sub-stepped: each changes the load by less than 10 %).
+#[test]
+fn sub_steps_are_counted_in_their_level() {
+    let (lub, ep) = paper_like();
+    let level = |t: f64, w: f64| TimeLevel {
+        t,
+        load_per_length: w,
+        radius: 0.02,
+        u_e: 2.0,
+        u_s: 0.0,
+    };
+    let dt = 2e-5;
+    let jump = vec![level(0.0, 1e5), level(dt, 1e5), level(2.0 * dt, 1.35e5)];
+    let mut listed = vec![level(0.0, 1e5), level(dt, 1e5)];
+    for s in 1..=4 {
+        let f = s as f64 / 4.0;
+        listed.push(level(dt * (1.0 + f), 1e5 + f * 0.35e5));
+    }
+    let opts = TransientOptions::default().with_nodes(257);
+    let a = solve_transient(&jump, ep, &lub, &opts)
+        .map_err(|e| e.source)
+        .unwrap();
+    let b = solve_transient(&listed, ep, &lub, &opts)
+        .map_err(|e| e.source)
+        .unwrap();
+    assert_eq!(a.steps[1].substeps, 1);
+    assert_eq!(a.steps[2].substeps, 4);
+    assert!(b.steps.iter().all(|s| s.substeps == 1));
+    let (sa, sb) = (&a.steps[2], b.steps.last().unwrap());
+    let iterations: usize = b.steps[2..].iter().map(|s| s.iterations).sum();
+    let cycles: usize = b.steps[2..].iter().map(|s| s.cycles).sum();
+    assert_eq!(sa.iterations, iterations);
+    assert_eq!(sa.cycles, cycles);
+    assert!(sa.iterations >= 4, "{}", sa.iterations);
+    assert!(
+        (sa.h_min / sb.h_min - 1.0).abs() < 1e-9,
+        "{} vs {}",
+        sa.h_min,
+        sb.h_min
+    );
+}
+
 /// A contact at constant physical conditions on a grid rescaled every level (±8 %) produces no
 /// spurious squeeze: the film stays at its steady value (0.2 %).
 #[test]
