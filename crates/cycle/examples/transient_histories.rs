@@ -1,6 +1,7 @@
 //! The transient solver through the paper study's own contact histories (flat and roller
 //! followers at 3000 rpm, 0.25° steps over the lift event), per grid: whether every time level
-//! converges, the Newton steps and multigrid cycles per level (mean and largest), the largest
+//! converges, the levels reached in internal sub-steps and the solves they took, the Newton
+//! steps and multigrid cycles per level (mean and largest, sub-steps included), the largest
 //! residual and film error, and the wall time per level.
 //!
 //! `cargo run --release -p cycle --example transient_histories -- [N,N,…] [XA,XB]`
@@ -43,9 +44,9 @@ fn main() {
     let lub = Lubricant::paper();
     let e = ehl::contact::paper_e_prime();
     println!(
-        "| follower | N | levels | converged | Newton steps mean / max | cycles mean / max | max residual | max film error | ms per level |"
+        "| follower | N | levels | converged | sub-stepped levels (solves) | Newton steps mean / max | cycles mean / max | max residual | max film error | ms per level |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for kind in [FollowerKind::Flat, FollowerKind::Roller] {
         let levels = history(kind);
         for &n in &grids {
@@ -66,13 +67,18 @@ fn main() {
             };
             let max = |f: &dyn Fn(&ehl::StepResult) -> f64| s.iter().map(f).fold(0.0, f64::max);
             println!(
-                "| {kind:?} | {n} | {} / {} | {} | {:.2} / {} | {:.2} / {} | {:.1e} | {:.1e} | {:.2} |",
+                "| {kind:?} | {n} | {} / {} | {} | {} ({}) | {:.2} / {} | {:.2} / {} | {:.1e} | {:.1e} | {:.2} |",
                 run.steps.len(),
                 levels.len(),
                 match &failed {
                     None => "all".to_string(),
                     Some(e) => format!("failed: {e}"),
                 },
+                s.iter().filter(|r| r.substeps > 1).count(),
+                s.iter()
+                    .filter(|r| r.substeps > 1)
+                    .map(|r| r.substeps)
+                    .sum::<usize>(),
                 mean(&|r| r.iterations as f64),
                 max(&|r| r.iterations as f64),
                 mean(&|r| r.cycles as f64),

@@ -13,7 +13,8 @@
 //! `cargo bench -p ehl --bench transient`. Criterion times the whole history (steady start
 //! included); the throughput is in time levels, so criterion's `thrpt` is levels per second,
 //! whose inverse is the time per level. Before timing, the history is solved once and the
-//! Newton steps and multigrid cycles per level (mean and largest) and the largest residual
+//! levels reached in internal sub-steps (with the sub-steps they took), the Newton steps and
+//! multigrid cycles per level (mean and largest, sub-steps included) and the largest residual
 //! are printed.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
@@ -54,9 +55,14 @@ fn bench(c: &mut Criterion) {
             |f: &dyn Fn(&ehl::StepResult) -> f64| s.iter().map(f).sum::<f64>() / s.len() as f64;
         let max = |f: &dyn Fn(&ehl::StepResult) -> f64| s.iter().map(f).fold(0.0, f64::max);
         eprintln!(
-            "transient/cam_history/{n}: {} levels, all converged {}, Newton steps per level {:.2} (max {}), cycles per level {:.2} (max {}), max residual {:.1e}, one run {:.1} ms ({:.3} ms per level)",
+            "transient/cam_history/{n}: {} levels, all converged {}, {} reached in {} sub-steps, Newton steps per level {:.2} (max {}), cycles per level {:.2} (max {}), max residual {:.1e}, one run {:.1} ms ({:.3} ms per level)",
             run.steps.len(),
             run.steps.iter().all(|r| r.converged),
+            s.iter().filter(|r| r.substeps > 1).count(),
+            s.iter()
+                .filter(|r| r.substeps > 1)
+                .map(|r| r.substeps)
+                .sum::<usize>(),
             mean(&|r| r.iterations as f64),
             max(&|r| r.iterations as f64),
             mean(&|r| r.cycles as f64),

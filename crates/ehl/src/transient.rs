@@ -42,6 +42,12 @@
 //! to the coarser grids otherwise; [`Solver::Newton`] takes dense Newton steps
 //! (`crate::newton`). Both stop on the same tests (residual, load and film error).
 //!
+//! A level whose load, radius or half-width differs from the previous one's by more than
+//! [`TransientOptions::max_substep_change`] (10 % by default) is reached through internal
+//! sub-steps, equal in time with the conditions interpolated linearly, each a level of its own
+//! for the time discretisation; the level reports how many ([`StepResult::substeps`]) and the
+//! Newton steps and cycles of all of them.
+//!
 //! Start-up: from the steady solution at the first level (needs u_e ≠ 0), or from rest with a
 //! given film constant h₀ (undeformed gap, zero pressure) for pure squeeze.
 
