@@ -603,7 +603,25 @@ fn solve(
     let sol = match ehl::solve_steady(&s.contact, &s.lubricant, &s.options) {
         Ok(sol) => sol,
         Err(e @ ehl::EhlError::InvalidParameter { .. }) => bail_input!("{e}"),
-        Err(e) => return Err(anyhow::Error::new(e).context("steady solve failed")),
+        Err(e @ ehl::EhlError::Unresolved { .. }) => {
+            return Err(anyhow::Error::new(e).context("steady solve failed"));
+        }
+        Err(e) => {
+            // The Moes point to four significant digits (the map's cells are named so).
+            let short = |v: f64| {
+                let t = format!("{v:.4e}");
+                let (m, e) = t.split_once('e').unwrap_or((&t, "0"));
+                let v: f64 = format!("{m}e{e}").parse().unwrap_or(v);
+                format!("{v}")
+            };
+            let (eta0, alpha) = (s.lubricant.eta0, s.lubricant.alpha());
+            return Err(anyhow::Error::new(e).context(format!(
+                "steady solve failed at Moes M = {}, L = {}, N = {} nodes",
+                short(s.contact.moes_m(eta0)),
+                short(s.contact.moes_l(eta0, alpha)),
+                s.options.nodes
+            )));
+        }
     };
     if let Some(bad) = sol.h.iter().chain(&sol.p).find(|v| !v.is_finite()) {
         anyhow::bail!("steady solve returned a non-finite value ({bad})");

@@ -173,7 +173,8 @@ fn tolerance_is_honoured() {
 
 #[test]
 /// M = 100, L = 5 needs more than one Newton step on the finest grid at N = 1025 (a grid
-/// that resolves it: on a coarser one the failure is reported as unresolved).
+/// that resolves it: on a coarser one the failure is reported as unresolved). The message
+/// names the Moes point and the nodes.
 fn non_convergence_exits_1_with_the_residual() {
     let dir = tempfile::tempdir().unwrap();
     let o = camehl(
@@ -196,6 +197,8 @@ fn non_convergence_exits_1_with_the_residual() {
         err.contains("did not converge") && err.contains("residual"),
         "{err}"
     );
+    // The message names the cell and the grid.
+    assert!(err.contains("M = 100, L = 5, N = 1025 nodes"), "{err}");
     assert!(o.stdout.is_empty());
 }
 
