@@ -256,10 +256,10 @@ fn films_converge_at_second_order_on_hard_cells() {
 
 /// The solver's behaviour on the textbook case M = 20, L = 10 at N = 1025 (6 grids, FMG
 /// start). Measured: 4 Newton steps on the finest grid, 6 multigrid cycles (FGMRES
-/// iterations) in all, 132 work units (one FFT deflection on the finest grid each, FMG start
+/// iterations) in all, 98 work units (one FFT deflection on the finest grid each, FMG start
 /// included), a geometric-mean residual reduction of 0.011 per Newton step and a film error
 /// estimate of 2.4e-8 (tolerance 1e-6); the residual after each Newton step 6.6e-4, 1.8e-6,
-/// 3.2e-8, 8.1e-10. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 200 work units,
+/// 3.2e-8, 8.0e-10. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 150 work units,
 /// a mean reduction ≤ 0.05 per Newton step, every step after the first reducing the
 /// residual at least tenfold, and the film error estimate below the film tolerance.
 #[test]
@@ -284,8 +284,8 @@ fn textbook_case_multigrid_behaviour() {
     assert_eq!(i.nodes, 1025);
     assert!(i.levels >= 4, "{} grids", i.levels);
     assert!(i.iterations <= 6, "{} Newton steps", i.iterations);
-    assert!(i.cycles <= 12, "{} cycles", i.cycles);
-    assert!(i.work_units <= 300.0, "{} work units", i.work_units);
+    assert!(i.cycles <= 10, "{} cycles", i.cycles);
+    assert!(i.work_units <= 150.0, "{} work units", i.work_units);
     assert!(
         i.convergence_factor <= 0.1,
         "factor {}",
