@@ -469,6 +469,27 @@ pub(crate) fn solve(
                 krylov.av[0] = 0.0;
                 krylov.av[n - 1] = 0.0;
                 krylov.av[n] = ll.b_load - ll.res_load;
+                // The crate's unit tests evaluate the product the residual stands for. The
+                // residual is updated sweep by sweep, so the two differ by rounding that grows
+                // where large terms cancel (within 1e-6 of the largest entry on the textbook
+                // contact of `multigrid::tests`; an error in the update would be of order one).
+                #[cfg(test)]
+                {
+                    let load = ll.lin.apply(&mut levels[k], c, &ll.v, ll.w, &mut ll.out);
+                    let scale = ll
+                        .out
+                        .iter()
+                        .chain(&ll.b)
+                        .fold(0.0f64, |m, v| m.max(v.abs()));
+                    for (i, (a, o)) in krylov.av[..n].iter().zip(&ll.out).enumerate() {
+                        assert!(
+                            (a - o).abs() <= 1e-6 * scale,
+                            "A v from the residual at node {i}: {a} against {o} (scale {scale})"
+                        );
+                    }
+                    let lscale = load.abs().max(ll.b_load.abs());
+                    assert!((krylov.av[n] - load).abs() <= 1e-6 * lscale);
+                }
             } else {
                 let load = ll.lin.apply(&mut levels[k], c, &ll.v, ll.w, &mut ll.out);
                 krylov.av[..n].copy_from_slice(&ll.out);
