@@ -608,12 +608,7 @@ fn solve(
         }
         Err(e) => {
             // The Moes point to four significant digits (the map's cells are named so).
-            let short = |v: f64| {
-                let t = format!("{v:.4e}");
-                let (m, e) = t.split_once('e').unwrap_or((&t, "0"));
-                let v: f64 = format!("{m}e{e}").parse().unwrap_or(v);
-                format!("{v}")
-            };
+            let short = |v: f64| format!("{v:.4e}").parse().unwrap_or(v).to_string();
             let (eta0, alpha) = (s.lubricant.eta0, s.lubricant.alpha());
             return Err(anyhow::Error::new(e).context(format!(
                 "steady solve failed at Moes M = {}, L = {}, N = {} nodes",
