@@ -21,7 +21,9 @@
 //! the identity and their columns are left out). The film constant is left to the coarse
 //! grids: the load balance is a global constraint, which the coarsest grid solves exactly.
 //! The banded matrix depends only on the linearisation, so it is assembled and factored once
-//! per linearisation ([`super::band`]); a sweep is one back-substitution, `O(N w)`.
+//! per linearisation ([`super::band`]); a sweep is one back-substitution, `O(N w)`. Only the
+//! rows from the first to the last node that is not held enter the system: a held row outside
+//! them is the identity and couples to no other row.
 
 use super::band::BandLu;
 use crate::problem::Level;
@@ -37,8 +39,14 @@ pub(crate) struct Smoother {
     jd: Vec<bool>,
     /// Interior nodes that are held.
     held: Vec<bool>,
-    /// `K_m/π`, `m = 0 … w + 3`.
-    kpi: Vec<f64>,
+    /// `K_{|o−2−d|}/π` at `[d + w + 1][o]`, `d = −w−1 … w+1`, `o = 0 … 4`: the elastic part
+    /// of the Jacobian entry `J(i, i + d)` is `−Σ_o g_{i,o}` times row `d` of it.
+    km: [[f64; 5]; 2 * HALF_BAND + 3],
+    /// The rows `lo..hi` (interior rows, `r = i − 1`) from the first to the last node that is
+    /// not held: the banded system is assembled and solved on them alone (the rows outside are
+    /// the identity, decoupled from the rest, and their change is zero).
+    lo: usize,
+    hi: usize,
     /// Whether the factorisation succeeded (a failed one makes the sweep a no-op).
     ready: bool,
 }
@@ -50,18 +58,16 @@ impl Smoother {
             band: BandLu::new(n.saturating_sub(2).max(1)),
             jd: vec![false; n],
             held: vec![true; n],
-            kpi: (0..HALF_BAND + 4)
-                .map(|m| crate::elastic::kernel(m as i64, dx) / std::f64::consts::PI)
-                .collect(),
+            km: kernel_rows(dx),
+            lo: 0,
+            hi: 0,
             ready: false,
         }
     }
 
     /// Sets the grid spacing (the kernel values of the band).
     pub fn set_dx(&mut self, dx: f64) {
-        for (m, v) in self.kpi.iter_mut().enumerate() {
-            *v = crate::elastic::kernel(m as i64, dx) / std::f64::consts::PI;
-        }
+        self.km = kernel_rows(dx);
     }
 
     /// Assembles and factors `(J T)_w` for the linearisation `lin` of `lv`; `switch` is κ and
@@ -84,47 +90,56 @@ impl Smoother {
                 let ap =
                     switch_scale * (0.5 * (lv.eps[j - 1] + 2.0 * lv.eps[j] + lv.eps[j + 1])) / dx2;
                 let mut e = 0.0;
-                for (s, gs) in lin.g[j].iter().enumerate() {
-                    e -= gs * self.kpi[(s as isize - 2).unsigned_abs()];
+                for (gs, k) in lin.g[j].iter().zip(&self.km[w + 1]) {
+                    e -= gs * k;
                 }
                 ap < switch * e.abs()
             } else {
                 false
             };
         }
-        self.band.reset(m);
+        // The window of rows that can change: a held row outside it is the identity with no
+        // coupling (held columns are left out), so leaving it out changes no other row.
+        let free = |r: &usize| !self.held[r + 1];
+        let (lo, hi) = match ((0..m).find(free), (0..m).rev().find(free)) {
+            (Some(a), Some(b)) => (a, b + 1),
+            _ => (0, 0),
+        };
+        (self.lo, self.hi) = (lo, hi);
+        self.band.reset(hi - lo);
         let mut jrow = [0.0; 2 * HALF_BAND + 3];
-        for r in 0..m {
+        for r in lo..hi {
             let i = r + 1;
             if self.held[i] {
-                self.band.set(r, r, 1.0);
+                self.band.set(r - lo, r - lo, 1.0);
                 continue;
             }
             // J(i, i + d) for d = −w−1 … w+1 (the distributive columns need one more on each
             // side), zero on held columns and outside the interior: the local part plus
             // −Σ_o g_{i,o} K_{|o−2−d|}/π (the Jacobian entry of `crate::problem::linearise`).
             let (g, loc) = (&lin.g[i], &lin.loc[i]);
-            for (k, jv) in jrow.iter_mut().enumerate() {
-                let d = k as isize - (w as isize + 1);
-                let j = i as isize + d;
-                *jv = if j < 1 || j as usize > n - 2 || self.held[j as usize] {
-                    0.0
+            for (k, (jv, km)) in jrow.iter_mut().zip(&self.km).enumerate() {
+                let mut v = if (w - 1..=w + 3).contains(&k) {
+                    loc[k + 1 - w]
                 } else {
-                    let mut v = if d.abs() <= 2 {
-                        loc[(d + 2) as usize]
-                    } else {
-                        0.0
-                    };
-                    if elastic {
-                        for (o, go) in g.iter().enumerate() {
-                            v -= go * self.kpi[(o as isize - 2 - d).unsigned_abs()];
-                        }
-                    }
-                    v
+                    0.0
                 };
+                if elastic {
+                    for (go, kk) in g.iter().zip(km) {
+                        v -= go * kk;
+                    }
+                }
+                *jv = v;
+            }
+            // Zero on held columns and outside the interior.
+            for (k, jv) in jrow.iter_mut().enumerate() {
+                let j = (i + k).wrapping_sub(w + 1);
+                if j < 1 || j > n - 2 || self.held[j] {
+                    *jv = 0.0;
+                }
             }
             let mut any = false;
-            for col in r.saturating_sub(w)..=(r + w).min(m - 1) {
+            for col in r.saturating_sub(w).max(lo)..=(r + w).min(hi - 1) {
                 let j = col + 1;
                 if self.held[j] {
                     continue;
@@ -138,12 +153,12 @@ impl Smoother {
                 if v != 0.0 {
                     any = true;
                 }
-                self.band.set(r, col, v);
+                self.band.set(r - lo, col - lo, v);
             }
             if !any {
                 // No coefficient at all (no flow, no film coupling): the node is held.
                 self.held[i] = true;
-                self.band.set(r, r, 1.0);
+                self.band.set(r - lo, r - lo, 1.0);
             }
         }
         self.ready = self.band.factor();
@@ -163,14 +178,14 @@ impl Smoother {
         if !self.ready {
             return;
         }
-        let n = res.len();
-        let m = n - 2;
-        for ((yr, h), r) in y[..m].iter_mut().zip(&self.held[1..]).zip(&res[1..]) {
+        let (lo, hi) = (self.lo, self.hi);
+        let yw = &mut y[lo..hi];
+        for ((yr, h), r) in yw.iter_mut().zip(&self.held[lo + 1..]).zip(&res[lo + 1..]) {
             *yr = if *h { 0.0 } else { *r };
         }
-        self.band.solve(&mut y[..m]);
-        for (r, &d) in y[..m].iter().enumerate() {
-            let j = r + 1;
+        self.band.solve(yw);
+        for (r, &d) in yw.iter().enumerate() {
+            let j = lo + r + 1;
             if self.held[j] {
                 continue;
             }
@@ -193,4 +208,14 @@ impl Smoother {
     pub fn held(&self) -> &[bool] {
         &self.held
     }
+}
+
+/// The table [`Smoother::km`] for a grid of spacing `dx`.
+fn kernel_rows(dx: f64) -> [[f64; 5]; 2 * HALF_BAND + 3] {
+    let kpi = |m: usize| crate::elastic::kernel(m as i64, dx) / std::f64::consts::PI;
+    std::array::from_fn(|k| {
+        std::array::from_fn(|o| {
+            kpi((o as isize - k as isize + HALF_BAND as isize - 1).unsigned_abs())
+        })
+    })
 }

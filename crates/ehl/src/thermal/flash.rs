@@ -214,8 +214,10 @@ pub fn band_rise_summary(peclet: f64) -> BandRise {
         let b = (-2.0 * z2).exp() * scaled_k0_xk1(z2).0;
         a - b
     };
+    // To 1e-10 in X (35 halvings): Θ is flat at its maximum, so max Θ is then exact to
+    // rounding.
     let (mut lo, mut hi) = (-1.0f64, 1.0f64);
-    for _ in 0..80 {
+    while hi - lo > 1e-10 {
         let mid = 0.5 * (lo + hi);
         if slope(mid) > 0.0 {
             lo = mid;
