@@ -74,8 +74,9 @@ fn constant_history_gives_finite_positive_films_and_json() {
         let h_c: f64 = row[1].parse().unwrap();
         let h_min: f64 = row[2].parse().unwrap();
         assert!(h_min <= h_c && h_c < 1e-5, "row {k}: {h_min} {h_c}");
-        // Constant conditions: the film stays at its steady value.
-        assert!((h_c / h_c0 - 1.0).abs() < 1e-6, "row {k}: {h_c} vs {h_c0}");
+        // Constant conditions: the film stays at its steady value, to the film tolerance of
+        // a time level (1e-4 of the minimum film, `ehl::MultigridOptions::transient`).
+        assert!((h_c / h_c0 - 1.0).abs() < 1e-4, "row {k}: {h_c} vs {h_c0}");
         assert_eq!(row[8], "true");
     }
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON on stdout");

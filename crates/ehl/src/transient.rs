@@ -32,7 +32,9 @@
 //!
 //! # Solving a level
 //! The start of a level is the linear extrapolation in time of the two previous levels'
-//! pressure at the current physical nodes (remapped, projected on `P ≥ 0`), with `H₀` chosen so
+//! pressure at the current physical nodes (remapped, and kept at no less than
+//! [`START_FLOOR`] of the previous level's pressure, so that the start's pressurised zone is
+//! not narrower than the previous level's), with `H₀` chosen so
 //! that the central film is the extrapolated central film; the first step after the start
 //! uses the previous level alone. From there [`Solver::Multigrid`] (default) takes
 //! Newton–multigrid steps ([`crate::multigrid`]) on the finest grid if the start's merit is
@@ -746,6 +748,26 @@ impl LevelSolver {
 /// Newton steps at most levels and a full-multigrid pass costs more than the steps it saves.
 pub const WARM_START_MERIT: f64 = 0.1;
 
+/// The least fraction of the previous level's pressure that the start of a level keeps where
+/// that level was pressurised: `P_start = max((1 + w) P_n − w P_{n−1}, START_FLOOR P_n)`.
+/// Near a free boundary that retreats, the linear extrapolation of a profile steeper than
+/// linear cuts off more nodes than the boundary moves (for `P ∝ s²` the zero lands 2.4 times
+/// as far); a projected Newton step removes nodes from a pressurised zone at once but adds
+/// them back one or two a step, so a start whose zone is too wide costs less than one whose
+/// zone is too narrow. On the paper's histories (513 nodes, 0.5°) the floor takes 16 % (flat)
+/// and 8 % (roller) fewer Newton steps and 4–5 % fewer multigrid cycles than the plain
+/// extrapolation (floors of 0.4 … 0.8 are within 2 % of each other in Newton steps).
+pub const START_FLOOR: f64 = 0.5;
+
+/// The start of a level from the previous level's pressure `p` (in place) and the one before,
+/// `older`, on the same nodes: the linear extrapolation with weight `w = Δt_{n+1}/Δt_n`,
+/// floored at [`START_FLOOR`] `p`.
+fn extrapolate_start(p: &mut [f64], older: &[f64], w: f64) {
+    for (p1, p2) in p.iter_mut().zip(older) {
+        *p1 = ((1.0 + w) * *p1 - w * p2).max(START_FLOOR * *p1);
+    }
+}
+
 /// The largest grid on which [`WARM_START_MERIT`] applies. On finer grids the outlet spike is
 /// sharper and more levels creep on the finest grid alone; there a start is solved on the
 /// finest grid alone only below [`FINE_GRID_WARM_START_MERIT`]. (On the paper's histories at
@@ -1173,9 +1195,7 @@ impl Stepper<'_> {
             let older = &self.hist[n_h - 2];
             let w = dt / (prev.t - older.t);
             warm_start_pressure(&self.x, b, p_h, &older.x, &older.p, &mut self.p_old_buf);
-            for (p1, p2) in self.p_phys.iter_mut().zip(&self.p_old_buf) {
-                *p1 = ((1.0 + w) * *p1 - w * p2).max(0.0);
-            }
+            extrapolate_start(&mut self.p_phys, &self.p_old_buf, w);
             hc_guess = (1.0 + w) * hc_guess - w * prev_central_film(older, b, r);
         }
         carry_the_load(&self.x, &mut self.p_phys);

@@ -129,17 +129,21 @@ impl Default for MultigridOptions {
 impl MultigridOptions {
     /// The options of a time level (and of a quasi-steady angle), solved from the
     /// extrapolation of the previous levels: the residual and load tolerance 1e-6, the film
-    /// tolerance 1e-6 of the minimum film as for a steady solve, no nonlinear sweep before
-    /// each Newton step (from a start this close it costs more than the Newton step it
-    /// saves), and V(1,1) cycles. Against a tolerance of 1e-8 with one sweep, over the
-    /// paper's flat and roller histories at 513 nodes (481 levels each), the minimum films
-    /// differ by at most 1.5e-6 and 1.9e-6 of themselves, and the levels cost about a fifth
-    /// less. Against V(2,1) on the same histories at 257, 513 and 1025 nodes, the Newton
-    /// steps and cycles per level are the same within 2 % and the levels cost 18, 13 and 12 %
-    /// less.
+    /// tolerance 1e-4 of the minimum film, no nonlinear sweep before each Newton step (from a
+    /// start this close it costs more than the Newton step it saves), and V(1,1) cycles.
+    /// Against a film tolerance of 1e-6, over the paper's flat and roller histories at
+    /// 513 nodes and 0.5° of cam (241 levels each), the transient minimum and central films
+    /// differ by at most 2.0e-5 (flat) and 1.7e-5 (roller) of themselves (the discretisation
+    /// error of that grid is a median 0.1–0.3 %, `docs/cycle.md`), with 8 % (flat) and 6 %
+    /// (roller) fewer multigrid cycles. The residual tolerance cannot follow: at 1e-4 a level
+    /// of the reversal history of the tests stops a step early with its film 0.6 % off (at
+    /// 1e-5, 3e-5). Against V(2,1) on the paper's histories at 257, 513 and 1025 nodes, the
+    /// Newton steps and cycles per level are the same within 2 % and the levels cost 18, 13
+    /// and 12 % less.
     pub fn transient() -> Self {
         Self {
             tolerance: 1e-6,
+            film_tolerance: 1e-4,
             nonlinear_sweeps: 0,
             pre_sweeps: 1,
             ..Self::default()
