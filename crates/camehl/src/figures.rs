@@ -34,7 +34,7 @@ pub struct Args {
     /// Configuration file (TOML) instead of the paper's valve train; both followers are run.
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Cam-angle step of the cycle runs, degrees (default 0.25).
+    /// Cam-angle step of the cycle runs, degrees (default 0.5).
     #[arg(long)]
     pub step_deg: Option<f64>,
     /// Grid nodes of the EHL problem (default 513).

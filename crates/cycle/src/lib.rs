@@ -170,9 +170,11 @@ pub struct SteadyFailure {
     pub error: EhlError,
 }
 
-/// Default cam-angle step (deg): the transient minimum film of the paper's flat follower
-/// changes by 1.5 % from 0.25° to 0.125° (0.5 % for the roller); `docs/cycle.md`.
-pub const DEFAULT_STEP_DEG: f64 = 0.25;
+/// Default cam-angle step (deg): with [`DEFAULT_NODES`], the paper's transient minimum films
+/// are within 2.0 % (flat) and 1.7 % (roller) at every angle, 0.3 % and 0.2 % in the median,
+/// of a run with four times the grid intervals, half the step and flooded domains twice as
+/// wide (`docs/cycle.md`, the convergence study).
+pub const DEFAULT_STEP_DEG: f64 = 0.5;
 /// Default grid nodes: on the flooded domains the paper's transient minimum films at 513 nodes
 /// are within 1.5 % of those at 2049 nodes on domains twice as wide (`docs/cycle.md`).
 pub const DEFAULT_NODES: usize = 513;

@@ -121,7 +121,7 @@ pub enum MethodName {
 #[derive(Debug, Default, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawNumerics {
-    /// Cam angle step, degrees (default 0.25; `--step-deg` overrides).
+    /// Cam angle step, degrees (default 0.5; `--step-deg` overrides).
     pub step_deg: Option<f64>,
     /// Grid nodes (default 513; `--nodes` overrides).
     pub nodes: Option<usize>,

@@ -71,7 +71,7 @@ pub struct Args {
     /// Configuration file (TOML); every key optional with the paper's defaults.
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Cam-angle step, degrees (overrides `[numerics] step_deg`; default 0.25).
+    /// Cam-angle step, degrees (overrides `[numerics] step_deg`; default 0.5).
     #[arg(long)]
     pub step_deg: Option<f64>,
     /// Grid nodes of the EHL problem (overrides `[numerics] nodes`; default 513).
