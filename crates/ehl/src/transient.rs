@@ -1597,6 +1597,23 @@ pub fn solve_quasi_steady_observed(
 mod tests {
     use super::*;
 
+    /// The start of a level: the linear extrapolation where it is above the floor, the floor
+    /// (half the previous pressure) where the extrapolation would cut a pressurised node off,
+    /// zero where the previous level was cavitated (hand-computed, w = 1 and w = ½).
+    #[test]
+    fn start_is_the_floored_extrapolation() {
+        let prev = [0.0, 1.0, 2.0, 1.0, 0.0, 0.0];
+        let older = [0.0, 0.5, 3.0, 3.0, 1.0, 0.0];
+        let mut p = prev;
+        extrapolate_start(&mut p, &older, 1.0);
+        assert_eq!(p, [0.0, 1.5, 1.0, 0.5, 0.0, 0.0]);
+        let mut p = prev;
+        extrapolate_start(&mut p, &older, 0.5);
+        assert_eq!(p, [0.0, 1.25, 1.5, 0.5, 0.0, 0.0]);
+        // Every node pressurised at the previous level is pressurised at the start.
+        assert!(prev.iter().zip(&p).all(|(a, b)| (*a > 0.0) == (*b > 0.0)));
+    }
+
     /// A past level with a Hertzian pressure on [−4.5b, 1.5b] and its own deflection.
     fn hertzian_history(n: usize) -> History {
         let (b, r, p_h) = (1e-4, 0.01, 0.5e9);
