@@ -749,10 +749,15 @@ impl Hierarchy {
         let (r, l) = self.levels[k].measure(c);
         (out.residual, out.load_error) = (r, l);
         out.film_error = f64::INFINITY;
+        // The merit of the current state where it is known (measured since the state last
+        // changed).
+        let mut known = Some(Level::merit_of(r, l));
         for it in 0..stop.max_iter {
-            self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
-            self.extend_free_boundaries(k, c, fluid);
-            let merit0 = self.levels[k].merit(c);
+            if opts.nonlinear_sweeps > 0 {
+                self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
+                known = None;
+            }
+            let merit0 = self.extend_free_boundaries(k, c, fluid, known);
             let rep = self.newton_direction(k, c, fluid, &cp, opts);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
@@ -790,6 +795,7 @@ impl Hierarchy {
             out.watchdog_steps += watchdog_steps;
             let lv = &self.levels[k];
             let (r, l) = lv.measure(c);
+            known = Some(Level::merit_of(r, l));
             (out.residual, out.load_error) = (r, l);
             out.history.push(r);
             out.steps.push(NewtonStep {
@@ -1021,7 +1027,7 @@ impl Hierarchy {
     ) {
         let n = self.levels[k].n;
         for _ in 0..count {
-            self.extend_free_boundaries(k, c, fluid);
+            self.extend_free_boundaries(k, c, fluid, None);
             self.set_held(k, c);
             linear::prepare_smoother(&self.levels[k], &mut self.lins[k], c, cp);
             let lv = &self.levels[k];
@@ -1181,10 +1187,18 @@ impl Hierarchy {
     /// ask for pressure: a cavitated node next to the pressurised zone whose equation asks for
     /// pressure (`r_i < 0`) gets the point Gauss–Seidel value `P_i = r_i/A_i`,
     /// `A_i = −(ε_{i−½} + ε_{i+½})/Δ²`, and the walk goes on to the next node; it stops at the
-    /// first node that stays dry. Kept only if it does not raise the merit.
-    fn extend_free_boundaries(&mut self, k: usize, c: &Coefficients, fluid: &dyn Fluid) {
+    /// first node that stays dry. Kept only if it does not raise the merit. `known` is the
+    /// merit of the current state if it has been measured; returns the merit of the state it
+    /// leaves.
+    fn extend_free_boundaries(
+        &mut self,
+        k: usize,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+        known: Option<f64>,
+    ) -> f64 {
         let lv = &mut self.levels[k];
-        let before = lv.merit(c);
+        let before = known.unwrap_or_else(|| lv.merit(c));
         let n = lv.n;
         let dx2 = lv.dx * lv.dx;
         let p_save = &mut self.p_save[..n];
@@ -1232,12 +1246,16 @@ impl Hierarchy {
             }
         }
         if !changed {
-            return;
+            return before;
         }
         lv.update(c, fluid);
-        if lv.merit(c) > before {
+        let after = lv.merit(c);
+        if after > before {
             lv.p.copy_from_slice(p_save);
             lv.update(c, fluid);
+            before
+        } else {
+            after
         }
     }
 }

@@ -284,6 +284,12 @@ impl Level {
     /// finite): the merit by which a step is judged.
     pub fn merit(&self, c: &Coefficients) -> f64 {
         let (r, l) = self.measure(c);
+        Self::merit_of(r, l)
+    }
+
+    /// The merit of a measured state, from its relative residual `r` and load error `l`
+    /// ([`Self::measure`]).
+    pub fn merit_of(r: f64, l: f64) -> f64 {
         let m = r.max(l.abs());
         if m.is_finite() { m } else { f64::INFINITY }
     }
