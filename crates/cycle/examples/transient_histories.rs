@@ -1,8 +1,8 @@
 //! The transient solver through the paper study's own contact histories (flat and roller
-//! followers at 3000 rpm, the cycle's default step over the lift event), per grid: whether every time level
-//! converges, the levels reached in internal sub-steps and the solves they took, the Newton
-//! steps and multigrid cycles per level (mean and largest, sub-steps included), the largest
-//! residual and film error, and the wall time per level.
+//! followers at 3000 rpm, the cycle's default step over the lift event), per grid: whether
+//! every time level converges, the levels reached in internal sub-steps and the solves they
+//! took, the Newton steps and multigrid cycles per level (mean and largest, sub-steps
+//! included), the largest residual and film error, and the wall time per level.
 //!
 //! `cargo run --release -p cycle --example transient_histories -- [N,N,…] [XA,XB]`
 //! (default `257,1025,4097` on the transient's default, flooded domain; `XA,XB` fixes the domain

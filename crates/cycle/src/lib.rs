@@ -175,8 +175,8 @@ pub struct SteadyFailure {
 /// of a run with four times the grid intervals, half the step and flooded domains twice as
 /// wide (`docs/cycle.md`, the convergence study).
 pub const DEFAULT_STEP_DEG: f64 = 0.5;
-/// Default grid nodes: on the flooded domains the paper's transient minimum films at 513 nodes
-/// are within 1.5 % of those at 2049 nodes on domains twice as wide (`docs/cycle.md`).
+/// Default grid nodes: with [`DEFAULT_STEP_DEG`] (the figures there); 257 nodes miss the
+/// reference by up to 5.6 % (flat, `docs/cycle.md`, the convergence study).
 pub const DEFAULT_NODES: usize = 513;
 
 impl Default for CycleOptions {

@@ -34,8 +34,8 @@
 //! The start of a level is the linear extrapolation in time of the two previous levels'
 //! pressure at the current physical nodes (remapped, and kept at no less than
 //! [`START_FLOOR`] of the previous level's pressure, so that the start's pressurised zone is
-//! not narrower than the previous level's), with `H₀` chosen so
-//! that the central film is the extrapolated central film; the first step after the start
+//! not narrower than the previous level's), with `H₀` chosen so that the central film is the
+//! extrapolated central film; the first step after the start
 //! uses the previous level alone. From there [`Solver::Multigrid`] (default) takes
 //! Newton–multigrid steps ([`crate::multigrid`]) on the finest grid if the start's merit is
 //! below [`WARM_START_MERIT`] ([`FINE_GRID_WARM_START_MERIT`] on grids finer than
