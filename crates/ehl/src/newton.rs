@@ -112,12 +112,17 @@ impl DenseJacobian {
                 let k = &self.kext[start..start + n + 2];
                 let g = |o: usize| &self.gt[o * n + 1..o * n + n - 1];
                 let (g0, g1, g2, g3, g4) = (g(0), g(1), g(2), g(3), g(4));
-                for (r, cv) in col[..n - 2].iter_mut().enumerate() {
-                    *cv = -(g0[r] * k[r]
-                        + g1[r] * k[r + 1]
-                        + g2[r] * k[r + 2]
-                        + g3[r] * k[r + 3]
-                        + g4[r] * k[r + 4]);
+                // Every operand a slice of the column's length, so that the loop has no bounds
+                // checks and vectorises.
+                let kk = |o: usize| &k[o..o + n - 2];
+                let (k0, k1, k2, k3, k4) = (kk(0), kk(1), kk(2), kk(3), kk(4));
+                let col = &mut col[..n - 2];
+                for r in 0..n - 2 {
+                    col[r] = -(g0[r] * k0[r]
+                        + g1[r] * k1[r]
+                        + g2[r] * k2[r]
+                        + g3[r] * k3[r]
+                        + g4[r] * k4[r]);
                 }
             } else {
                 col[..n - 2].fill(0.0);

@@ -62,6 +62,10 @@ impl<const W: usize> BandLu<W> {
     }
 
     /// Factors in place; false if a pivot vanishes or is not finite.
+    ///
+    /// Every row operation spans the pivot row's `2W + 1` columns `i ..= i + 2W`; past the
+    /// last column the storage holds zeros, which the operations leave zero, so that the
+    /// loops have fixed lengths.
     pub fn factor(&mut self) -> bool {
         let (m, wd) = (self.m, Self::WIDTH);
         for i in 0..m {
@@ -79,22 +83,21 @@ impl<const W: usize> BandLu<W> {
                 return false;
             }
             self.piv[i] = piv;
-            let ncol = (i + 2 * W).min(m - 1) - i + 1;
             if piv != i {
                 let (top, bottom) = self.a.split_at_mut(piv * wd);
-                let ra = &mut top[i * wd + W..i * wd + W + ncol];
+                let ra = &mut top[i * wd + W..i * wd + 3 * W + 1];
                 let o = W + i - piv;
-                ra.swap_with_slice(&mut bottom[o..o + ncol]);
+                ra.swap_with_slice(&mut bottom[o..o + 2 * W + 1]);
             }
             let (top, bottom) = self.a.split_at_mut((i + 1) * wd);
-            let prow = &top[i * wd + W..i * wd + W + ncol];
+            let prow = &top[i * wd + W..i * wd + 3 * W + 1];
             let d = prow[0];
             self.inv_diag[i] = 1.0 / d;
             let mult = &mut self.mult[i * W..(i + 1) * W];
             mult.fill(0.0);
             for r in i + 1..=last {
                 let o = (r - i - 1) * wd + W + i - r;
-                let row = &mut bottom[o..o + ncol];
+                let row = &mut bottom[o..o + 2 * W + 1];
                 let f = row[0] / d;
                 mult[r - i - 1] = f;
                 if f != 0.0 {
