@@ -300,6 +300,47 @@ fn coulomb_damping_follows_eq_24_and_23() {
     assert!((CoilSpring::paper().beta_per_s() - 0.1 * w1).abs() < 1e-9);
 }
 
+/// The modal model starts its second revolution from the exact periodic state, so that a
+/// lightly damped spring (ζ₁ = 0.002: revolutions from rest alone still change the force by
+/// 56 % of its range after 20 of them at 200 Hz) repeats to rounding after the minimum of
+/// three revolutions and matches the exact harmonic response (reference: the closed form
+/// `exact` above; tolerance 1e-4 of the amplitude, as for ζ₁ = 0.05).
+#[test]
+fn modal_periodic_start_settles_a_lightly_damped_spring_at_once() {
+    let spring = CoilSpring::paper()
+        .with_damping(Damping::ModalRatio(0.002))
+        .unwrap();
+    let motion = Harmonic {
+        amp: 1e-3,
+        omega: 2.0 * PI * 200.0,
+    };
+    let control = SpringControl {
+        steps_per_period: 2000,
+        periodicity_tolerance: 1e-10,
+        min_periods: 3,
+        max_periods: 20,
+    };
+    let r = simulate(&spring, SpringModel::DEFAULT_MODAL, &motion, &control).unwrap();
+    assert!(
+        r.converged && r.periods_run == 3 && r.periodicity < 1e-12,
+        "{} periods, periodicity {}",
+        r.periods_run,
+        r.periodicity
+    );
+    let (mut amp_v, mut worst) = (0.0f64, 0.0f64);
+    for i in 0..200 {
+        let t = r.period_s * (i as f64 + 0.5) / 200.0;
+        let (ev, es) = exact(&spring, 1e-3, motion.omega, t);
+        let (gv, gs) = r.at(t);
+        amp_v = amp_v.max((ev - spring.preload_n()).abs());
+        worst = worst.max((gv - ev).abs()).max((gs - es).abs());
+    }
+    assert!(
+        worst <= 1e-4 * amp_v,
+        "worst error {worst} N vs amplitude {amp_v} N"
+    );
+}
+
 #[test]
 fn spring_reaches_a_periodic_state_and_reports_it() {
     let grid = AngleGrid::revolution(0.1f64.to_radians()).unwrap();

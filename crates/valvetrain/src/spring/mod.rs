@@ -21,8 +21,10 @@
 //!
 //! Solvers ([`SpringModel`]): [`modal`] (exact in space, exact velocity steps),
 //! [`finite_difference`] (explicit central differences, CFL ≤ 1), [`massless`] (`F₀ + K x_v`).
-//! Each runs whole periods of the end motion from rest until the force repeats to a
-//! tolerance ([`SpringControl`]) and returns a periodic [`SpringResponse`].
+//! Each runs whole periods of the end motion until the force repeats to a tolerance
+//! ([`SpringControl`]) and returns a periodic [`SpringResponse`]: the finite differences and
+//! the first period of the modal model from rest, the modal model's second period from its
+//! exact periodic state ([`modal`]).
 
 pub mod finite_difference;
 pub mod massless;

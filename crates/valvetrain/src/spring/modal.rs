@@ -19,6 +19,14 @@
 //! added in closed form (static correction, "mode-acceleration method"), using
 //! `Σ_{n>N} 1/n² = π²/6 − Σ_{n≤N} 1/n²` and `Σ_{n>N} (−1)ⁿ/n² = −π²/12 − Σ_{n≤N} (−1)ⁿ/n²`.
 //!
+//! Periodic state: each mode is linear with a periodic forcing, so one revolution maps the
+//! state `s = (q_n, q̇_n)` to `Φ_n s + s_p,n`, `Φ_n = exp(M_h T)` its free response over the
+//! revolution (`M_h = [[0, 1], [−ω_n², −β]]`) and `s_p,n` the state a revolution from rest
+//! reaches. The first revolution runs from rest; the second starts from the fixed point
+//! `(I − Φ_n)⁻¹ s_p,n`, and the third checks it: the runs stop as soon as two revolutions
+//! repeat to the tolerance (`docs/formulation.md` §7), which from the fixed point they do to
+//! rounding, however light the damping.
+//!
 //! Reference: Hanachi & Freudenstein, ASME J. Mech. Trans. Autom. Des. 108 (1986) 506–515;
 //! Van Loan, IEEE Trans. Autom. Control 23 (1978) 395.
 
@@ -214,6 +222,11 @@ pub fn simulate(
         if let Some(p) = &prev {
             measure = periodicity_measure(p, &fv);
         }
+        if periods == 1 {
+            // From rest, the revolution ends at the particular state `s_p`; the periodic
+            // state is `(I − Φ)⁻¹ s_p` (see the module docs).
+            periodic_start(&omegas, beta, dt, n_steps, &mut q, &mut qd);
+        }
         let done =
             periods >= control.min_periods.max(2) && measure <= control.periodicity_tolerance;
         if done || periods >= control.max_periods {
@@ -229,4 +242,59 @@ pub fn simulate(
         periodicity: measure,
         converged: measure <= control.periodicity_tolerance,
     }
+}
+
+/// Replaces the state `(q, q̇)` that one revolution from rest has reached, `s_p`, by the
+/// periodic state `s₀ = (I − Φ)⁻¹ s_p` of each mode, `Φ = exp(M_h T)` the free response over
+/// the revolution (`M_h = [[0, 1], [−ω², −β]]`, the product of the steps' free propagators,
+/// `T = n_steps Δt`). A mode whose `I − Φ` is singular to rounding (no damping and a whole
+/// number of free periods in `T`) keeps `s_p`, and the revolutions from it converge as
+/// from rest.
+fn periodic_start(
+    omegas: &[f64],
+    beta: f64,
+    dt: f64,
+    n_steps: usize,
+    q: &mut [f64],
+    qd: &mut [f64],
+) {
+    for ((&w, q), qd) in omegas.iter().zip(q.iter_mut()).zip(qd.iter_mut()) {
+        let p = propagator(w, beta, dt);
+        let phi = power2([[p[0][0], p[0][1]], [p[1][0], p[1][1]]], n_steps);
+        let (a, b) = (1.0 - phi[0][0], -phi[0][1]);
+        let (c, d) = (-phi[1][0], 1.0 - phi[1][1]);
+        let det = a * d - b * c;
+        let scale = (a.abs() + b.abs()) * (c.abs() + d.abs());
+        if !(det.is_finite() && det.abs() > 1e-9 * scale) {
+            continue;
+        }
+        let (sq, sqd) = (*q, *qd);
+        *q = (d * sq - b * sqd) / det;
+        *qd = (a * sqd - c * sq) / det;
+    }
+}
+
+/// `m^k` of a 2×2 matrix by repeated squaring.
+fn power2(mut m: [[f64; 2]; 2], mut k: usize) -> [[f64; 2]; 2] {
+    let mul = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+        [
+            [
+                a[0][0] * b[0][0] + a[0][1] * b[1][0],
+                a[0][0] * b[0][1] + a[0][1] * b[1][1],
+            ],
+            [
+                a[1][0] * b[0][0] + a[1][1] * b[1][0],
+                a[1][0] * b[0][1] + a[1][1] * b[1][1],
+            ],
+        ]
+    };
+    let mut r = [[1.0, 0.0], [0.0, 1.0]];
+    while k > 0 {
+        if k & 1 == 1 {
+            r = mul(r, m);
+        }
+        m = mul(m, m);
+        k >>= 1;
+    }
+    r
 }
