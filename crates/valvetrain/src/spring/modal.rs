@@ -248,8 +248,7 @@ pub fn simulate(
 /// periodic state `s₀ = (I − Φ)⁻¹ s_p` of each mode, `Φ = exp(M_h T)` the free response over
 /// the revolution (`M_h = [[0, 1], [−ω², −β]]`, the product of the steps' free propagators,
 /// `T = n_steps Δt`). A mode whose `I − Φ` is singular to rounding (no damping and a whole
-/// number of free periods in `T`) keeps `s_p`, and the revolutions from it converge as
-/// from rest.
+/// number of free periods in `T`) keeps `s_p`, and its revolutions go on as from rest.
 fn periodic_start(
     omegas: &[f64],
     beta: f64,
