@@ -225,7 +225,7 @@ pub fn simulate(
         if periods == 1 {
             // From rest, the revolution ends at the particular state `s_p`; the periodic
             // state is `(I − Φ)⁻¹ s_p` (see the module docs).
-            periodic_start(&omegas, beta, dt, n_steps, &mut q, &mut qd);
+            periodic_start(&full, n_steps, &mut q, &mut qd);
         }
         let done =
             periods >= control.min_periods.max(2) && measure <= control.periodicity_tolerance;
@@ -246,19 +246,12 @@ pub fn simulate(
 
 /// Replaces the state `(q, q̇)` that one revolution from rest has reached, `s_p`, by the
 /// periodic state `s₀ = (I − Φ)⁻¹ s_p` of each mode, `Φ = exp(M_h T)` the free response over
-/// the revolution (`M_h = [[0, 1], [−ω², −β]]`, the product of the steps' free propagators,
-/// `T = n_steps Δt`). A mode whose `I − Φ` is singular to rounding (no damping and a whole
-/// number of free periods in `T`) keeps `s_p`, and its revolutions go on as from rest.
-fn periodic_start(
-    omegas: &[f64],
-    beta: f64,
-    dt: f64,
-    n_steps: usize,
-    q: &mut [f64],
-    qd: &mut [f64],
-) {
-    for ((&w, q), qd) in omegas.iter().zip(q.iter_mut()).zip(qd.iter_mut()) {
-        let p = propagator(w, beta, dt);
+/// the revolution (`M_h = [[0, 1], [−ω², −β]]`): the `n_steps`-th power of the free part of
+/// the mode's full-step propagator `full` (`T = n_steps Δt`). A mode whose `I − Φ` is
+/// singular to rounding (no damping and a whole number of free periods in `T`) keeps `s_p`,
+/// and its revolutions go on as from rest.
+fn periodic_start(full: &[[[f64; 4]; 2]], n_steps: usize, q: &mut [f64], qd: &mut [f64]) {
+    for ((p, q), qd) in full.iter().zip(q.iter_mut()).zip(qd.iter_mut()) {
         let phi = power2([[p[0][0], p[0][1]], [p[1][0], p[1][1]]], n_steps);
         let (a, b) = (1.0 - phi[0][0], -phi[0][1]);
         let (c, d) = (-phi[1][0], 1.0 - phi[1][1]);
