@@ -19,10 +19,13 @@
 //!   and the correction `(δP, δH₀)` of `A z = r` is found by FGMRES preconditioned by multigrid
 //!   cycles on the linearised equations (`linear`, with the banded relaxation of
 //!   `smoother` and the exact bordered solve on the coarsest grid), to a relative residual
-//!   [`MultigridOptions::linear_tolerance`]. Before the linearisation each free boundary is
+//!   [`MultigridOptions::linear_tolerance`]. Before the linearisation the pressure tails far
+//!   from the contact (below 10⁻⁴ of the largest pressure) where a dry node asks for pressure
+//!   are solved as one-dimensional obstacle problems (`tail`), and each free boundary is
 //!   walked into the cavitated zone as far as the equations ask for pressure (kept if it does
-//!   not raise the merit): the held set alone moves a boundary one node per step, and near an
-//!   entrainment reversal the outlet moves tens of nodes per time step.
+//!   not raise the merit): the held set alone moves a boundary one node per step, near an
+//!   entrainment reversal the outlet moves tens of nodes per time step, and a tail of
+//!   `10⁻⁷ p_H` on a wide flooded domain can move a hundred.
 //! - **Globalisation.** `P ← max(P + t δP, 0)` (held nodes stay at zero), `H₀ ← H₀ + t δH₀`,
 //!   with `t = 1, ½, … ¹⁄₃₂` until the merit (the larger of the relative residual with the
 //!   complementarity violation and the relative load error, `crate::problem::Level::merit`)
@@ -47,6 +50,7 @@
 mod band;
 mod linear;
 mod smoother;
+mod tail;
 mod transfer;
 
 use crate::error::EhlError;
@@ -310,6 +314,8 @@ pub(crate) struct Hierarchy {
     scratch: Vec<f64>,
     p_save: Vec<f64>,
     h0_save: f64,
+    /// Work arrays of the pressure tails ([`tail::settle`]).
+    tail: tail::TailWork,
     p_ls: Vec<f64>,
     /// The finest-grid pressure at the start of [`Self::iterate_escalating`].
     p_start: Vec<f64>,
@@ -414,6 +420,7 @@ impl Hierarchy {
             scratch: vec![0.0; nodes],
             p_save: vec![0.0; nodes],
             h0_save: 0.0,
+            tail: tail::TailWork::new(nodes),
             p_ls: vec![0.0; nodes],
             p_start: vec![0.0; nodes],
             last_step: (0.0, false),
@@ -751,7 +758,7 @@ impl Hierarchy {
         out.film_error = f64::INFINITY;
         // The merit of the current state where it is known (measured since the state last
         // changed).
-        let mut known = Some(Level::merit_of(r, l));
+        let mut known = Some((r, l));
         for it in 0..stop.max_iter {
             if opts.nonlinear_sweeps > 0 {
                 self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
@@ -795,7 +802,7 @@ impl Hierarchy {
             out.watchdog_steps += watchdog_steps;
             let lv = &self.levels[k];
             let (r, l) = lv.measure(c);
-            known = Some(Level::merit_of(r, l));
+            known = Some((r, l));
             (out.residual, out.load_error) = (r, l);
             out.history.push(r);
             out.steps.push(NewtonStep {
@@ -1183,22 +1190,26 @@ impl Hierarchy {
         any
     }
 
-    /// Walks each free boundary of grid `k` into the cavitated zone as far as the equations
-    /// ask for pressure: a cavitated node next to the pressurised zone whose equation asks for
-    /// pressure (`r_i < 0`) gets the point Gauss–Seidel value `P_i = r_i/A_i`,
-    /// `A_i = −(ε_{i−½} + ε_{i+½})/Δ²`, and the walk goes on to the next node; it stops at the
-    /// first node that stays dry. Kept only if it does not raise the merit. `known` is the
-    /// merit of the current state if it has been measured; returns the merit of the state it
-    /// leaves.
+    /// Settles the pressure tails of grid `k` where a dry node asks for pressure
+    /// ([`tail::settle`]), then walks each free boundary into the cavitated zone as far as the
+    /// equations ask for pressure: a cavitated node next to the pressurised zone whose
+    /// equation asks for pressure (`r_i < 0`) gets the point Gauss–Seidel value
+    /// `P_i = r_i/A_i`, `A_i = −(ε_{i−½} + ε_{i+½})/Δ²`, and the walk goes on to the next
+    /// node; it stops at the first node that stays dry. Kept only if it does not raise the
+    /// merit, or, where a tail was settled, the relative residual (the tail's pressure moves
+    /// the load a little, which the Newton step's `H₀` then balances). `known` is the
+    /// relative residual and load error of the current state if they have been measured;
+    /// returns the merit of the state it leaves.
     fn extend_free_boundaries(
         &mut self,
         k: usize,
         c: &Coefficients,
         fluid: &dyn Fluid,
-        known: Option<f64>,
+        known: Option<(f64, f64)>,
     ) -> f64 {
         let lv = &mut self.levels[k];
-        let before = known.unwrap_or_else(|| lv.merit(c));
+        let (r_before, l_before) = known.unwrap_or_else(|| lv.measure(c));
+        let before = Level::merit_of(r_before, l_before);
         let n = lv.n;
         let dx2 = lv.dx * lv.dx;
         let p_save = &mut self.p_save[..n];
@@ -1215,7 +1226,8 @@ impl Hierarchy {
                 false
             }
         };
-        let mut changed = false;
+        let tails = tail::settle(lv, c, &mut self.tail);
+        let mut changed = tails;
         let mut i = 1;
         while i < n - 1 {
             if lv.p[i] <= 0.0 && lv.p[i - 1] > 0.0 {
@@ -1249,8 +1261,9 @@ impl Hierarchy {
             return before;
         }
         lv.update(c, fluid);
-        let after = lv.merit(c);
-        if after > before {
+        let (r_after, l_after) = lv.measure(c);
+        let after = Level::merit_of(r_after, l_after);
+        if after > before && !(tails && r_after <= r_before) {
             lv.p.copy_from_slice(p_save);
             lv.update(c, fluid);
             before
