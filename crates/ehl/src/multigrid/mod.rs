@@ -100,6 +100,13 @@ pub struct MultigridOptions {
     /// Largest number of Newton steps of the watchdog after a step whose line search cut it
     /// (0: none).
     pub watchdog_steps: usize,
+    /// Whether each Newton step first settles the pressure tails far from the contact where a
+    /// dry node asks for pressure (`tail`). On for time levels ([`Self::transient`]), whose
+    /// tails move from one level to the next; off for a steady solve from the full-multigrid
+    /// start, where it gains little and costs a cell: over the 4097-node Moes map it changes
+    /// the Newton steps of 6 of the 91 cells (5 fewer, 1 more), and at 16385 nodes
+    /// M = 20, L = 25 stops converging.
+    pub settle_tails: bool,
     /// Switch κ between Gauss–Seidel and distributive columns (`smoother`).
     pub switch: f64,
     /// Relaxation factor of the Gauss–Seidel columns.
@@ -123,6 +130,7 @@ impl Default for MultigridOptions {
             krylov_iterations: 24,
             nonlinear_sweeps: 1,
             watchdog_steps: 5,
+            settle_tails: false,
             switch: 2.0,
             omega_gs: 1.0,
             omega_ja: 1.0,
@@ -134,7 +142,9 @@ impl MultigridOptions {
     /// The options of a time level (and of a quasi-steady angle), solved from the
     /// extrapolation of the previous levels: the residual and load tolerance 1e-6, the film
     /// tolerance 1e-4 of the minimum film, no nonlinear sweep before each Newton step (from a
-    /// start this close it costs more than the Newton step it saves), and V(1,1) cycles.
+    /// start this close it costs more than the Newton step it saves), V(1,1) cycles, and the
+    /// pressure tails settled before each Newton step (on the paper's flat history at
+    /// 513 nodes, 23 % fewer Newton steps; the films move by at most 2.5e-5 of themselves).
     /// Against a film tolerance of 1e-6, over the paper's flat and roller histories at
     /// 513 nodes and 0.5° of cam (241 levels each), the transient minimum and central films
     /// differ by at most 2.0e-5 (flat) and 1.7e-5 (roller) of themselves (the discretisation
@@ -150,6 +160,7 @@ impl MultigridOptions {
             film_tolerance: 1e-4,
             nonlinear_sweeps: 0,
             pre_sweeps: 1,
+            settle_tails: true,
             ..Self::default()
         }
     }
@@ -761,10 +772,10 @@ impl Hierarchy {
         let mut known = Some((r, l));
         for it in 0..stop.max_iter {
             if opts.nonlinear_sweeps > 0 {
-                self.nonlinear_sweeps(k, c, fluid, &cp, opts.nonlinear_sweeps, stop.tolerance);
+                self.nonlinear_sweeps(k, c, fluid, (&cp, opts), stop.tolerance);
                 known = None;
             }
-            let merit0 = self.extend_free_boundaries(k, c, fluid, known);
+            let merit0 = self.extend_free_boundaries(k, c, fluid, known, opts.settle_tails);
             let rep = self.newton_direction(k, c, fluid, &cp, opts);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
@@ -1021,20 +1032,19 @@ impl Hierarchy {
         ll.lin.set_held(lv, c);
     }
 
-    /// `count` sweeps of the banded relaxation of grid `k`, each relinearised at the current
-    /// state, with the line search of a Newton step (`H₀` unchanged).
+    /// `opts.nonlinear_sweeps` sweeps of the banded relaxation of grid `k`, each relinearised
+    /// at the current state, with the line search of a Newton step (`H₀` unchanged).
     fn nonlinear_sweeps(
         &mut self,
         k: usize,
         c: &Coefficients,
         fluid: &dyn Fluid,
-        cp: &CycleParams,
-        count: usize,
+        (cp, opts): (&CycleParams, &MultigridOptions),
         tolerance: f64,
     ) {
         let n = self.levels[k].n;
-        for _ in 0..count {
-            self.extend_free_boundaries(k, c, fluid, None);
+        for _ in 0..opts.nonlinear_sweeps {
+            self.extend_free_boundaries(k, c, fluid, None, opts.settle_tails);
             self.set_held(k, c);
             linear::prepare_smoother(&self.levels[k], &mut self.lins[k], c, cp);
             let lv = &self.levels[k];
@@ -1191,21 +1201,23 @@ impl Hierarchy {
     }
 
     /// Settles the pressure tails of grid `k` where a dry node asks for pressure
-    /// ([`tail::settle`]), then walks each free boundary into the cavitated zone as far as the
+    /// ([`tail::settle`], if `settle_tails`), then walks each free boundary into the cavitated zone as far as the
     /// equations ask for pressure: a cavitated node next to the pressurised zone whose
     /// equation asks for pressure (`r_i < 0`) gets the point Gauss–Seidel value
     /// `P_i = r_i/A_i`, `A_i = −(ε_{i−½} + ε_{i+½})/Δ²`, and the walk goes on to the next
     /// node; it stops at the first node that stays dry. Kept only if it does not raise the
-    /// merit, or, where a tail was settled, the relative residual (the tail's pressure moves
-    /// the load a little, which the Newton step's `H₀` then balances). `known` is the
-    /// relative residual and load error of the current state if they have been measured;
-    /// returns the merit of the state it leaves.
+    /// merit, or, where a tail was settled, if it raises neither the relative residual nor
+    /// the merit by more than a quarter (the tail's pressure moves the load a little, which
+    /// the Newton step's `H₀` then balances). `known` is the relative residual and load
+    /// error of the current state if they have been measured; returns the merit of the state
+    /// it leaves.
     fn extend_free_boundaries(
         &mut self,
         k: usize,
         c: &Coefficients,
         fluid: &dyn Fluid,
         known: Option<(f64, f64)>,
+        settle_tails: bool,
     ) -> f64 {
         let lv = &mut self.levels[k];
         let (r_before, l_before) = known.unwrap_or_else(|| lv.measure(c));
@@ -1226,7 +1238,7 @@ impl Hierarchy {
                 false
             }
         };
-        let tails = tail::settle(lv, c, &mut self.tail);
+        let tails = settle_tails && tail::settle(lv, c, &mut self.tail);
         let mut changed = tails;
         let mut i = 1;
         while i < n - 1 {
@@ -1263,7 +1275,10 @@ impl Hierarchy {
         lv.update(c, fluid);
         let (r_after, l_after) = lv.measure(c);
         let after = Level::merit_of(r_after, l_after);
-        if after > before && !(tails && r_after <= r_before) {
+        // A settled tail may move the load a little (the Newton step's `H₀` balances it), not
+        // the merit by more than a quarter.
+        let tail_kept = tails && r_after <= r_before && after <= 1.25 * before;
+        if after > before && !tail_kept {
             lv.p.copy_from_slice(p_save);
             lv.update(c, fluid);
             before
