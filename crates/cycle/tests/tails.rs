@@ -1,0 +1,61 @@
+//! The pressure tails of the flooded time levels
+//! (`ehl::multigrid::MultigridOptions::settle_tails`): on the paper's flat-follower history,
+//! settling them cuts the Newton steps without moving the films.
+
+use cycle::{CycleOptions, angle_grid};
+use ehl::{Lubricant, TimeLevel, TransientOptions};
+use valvetrain::{FollowerKind, ValveTrain};
+
+fn history(kind: FollowerKind) -> Vec<TimeLevel> {
+    let train = ValveTrain::paper(kind);
+    let opts = CycleOptions::default();
+    let grid = angle_grid(&train, opts.step_deg).expect("grid");
+    let h = train.contact_history(opts.rpm, &grid).expect("history");
+    h.rows
+        .iter()
+        .filter(|r| r.load_per_length_n_per_m > 0.0 && r.reduced_radius_m > 0.0)
+        .map(|r| TimeLevel {
+            t: r.time_s,
+            load_per_length: r.load_per_length_n_per_m,
+            radius: r.reduced_radius_m,
+            u_e: r.u_e_m_per_s,
+            u_s: r.u_s_m_per_s,
+        })
+        .collect()
+}
+
+/// Newton steps summed over the levels, and the minimum films.
+fn run(levels: &[TimeLevel], settle: bool) -> (usize, Vec<f64>) {
+    let mut opts = TransientOptions::default().with_nodes(257);
+    assert!(opts.multigrid.settle_tails, "on by default for time levels");
+    opts.multigrid.settle_tails = settle;
+    let run = ehl::solve_transient(
+        levels,
+        ehl::contact::paper_e_prime(),
+        &Lubricant::paper(),
+        &opts,
+    )
+    .expect("every level converges");
+    let steps = run.steps.iter().map(|s| s.iterations).sum();
+    (steps, run.steps.iter().map(|s| s.h_min).collect())
+}
+
+/// At 257 nodes the tails cut the Newton steps of the history by 17 % (1090 → 903 in all;
+/// 4.53 → 3.75 a level in `BENCHMARKS.md`); the test asks for at least 10 %. The films agree to the levels' film
+/// tolerance (1e-4 of the minimum film) with a margin of 2 for the two runs' errors.
+#[test]
+fn settled_tails_cut_the_newton_steps_of_the_flat_history() {
+    let levels = history(FollowerKind::Flat);
+    let (with, films) = run(&levels, true);
+    let (without, reference) = run(&levels, false);
+    assert!(
+        (with as f64) <= 0.9 * without as f64,
+        "Newton steps {with} with the tails settled, {without} without"
+    );
+    let worst = films
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| (a / b - 1.0).abs())
+        .fold(0.0, f64::max);
+    assert!(worst <= 2e-4, "films differ by {worst:e}");
+}
