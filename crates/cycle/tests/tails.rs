@@ -41,8 +41,9 @@ fn run(levels: &[TimeLevel], settle: bool) -> (usize, Vec<f64>) {
 }
 
 /// At 257 nodes the tails cut the Newton steps of the history by 17 % (1090 → 903 in all;
-/// 4.53 → 3.75 a level in `BENCHMARKS.md`); the test asks for at least 10 %. The films agree to the levels' film
-/// tolerance (1e-4 of the minimum film) with a margin of 2 for the two runs' errors.
+/// 4.53 → 3.75 a level in `BENCHMARKS.md`); the test asks for at least 10 %. The films agree
+/// to the levels' film tolerance (1e-4 of the minimum film) with a margin of 2 for the two
+/// runs' errors.
 #[test]
 fn settled_tails_cut_the_newton_steps_of_the_flat_history() {
     let levels = history(FollowerKind::Flat);
