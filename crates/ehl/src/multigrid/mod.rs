@@ -24,8 +24,8 @@
 //!   are solved as one-dimensional obstacle problems (`tail`), and each free boundary is
 //!   walked into the cavitated zone as far as the equations ask for pressure (kept if it does
 //!   not raise the merit): the held set alone moves a boundary one node per step, near an
-//!   entrainment reversal the outlet moves tens of nodes per time step, and a tail of
-//!   `10⁻⁷ p_H` on a wide flooded domain can move a hundred.
+//!   entrainment reversal the outlet moves tens of nodes per time step, and the edge of a
+//!   tail of `10⁻⁷ p_H` on a wide flooded domain can move a hundred nodes.
 //! - **Globalisation.** `P ← max(P + t δP, 0)` (held nodes stay at zero), `H₀ ← H₀ + t δH₀`,
 //!   with `t = 1, ½, … ¹⁄₃₂` until the merit (the larger of the relative residual with the
 //!   complementarity violation and the relative load error, `crate::problem::Level::merit`)
@@ -143,8 +143,9 @@ impl MultigridOptions {
     /// extrapolation of the previous levels: the residual and load tolerance 1e-6, the film
     /// tolerance 1e-4 of the minimum film, no nonlinear sweep before each Newton step (from a
     /// start this close it costs more than the Newton step it saves), V(1,1) cycles, and the
-    /// pressure tails settled before each Newton step (on the paper's flat history at
-    /// 513 nodes, 23 % fewer Newton steps; the films move by at most 2.5e-5 of themselves).
+    /// pressure tails settled before each Newton step (on the paper's flat history, 17 % fewer
+    /// Newton steps at 257 nodes and 12 % fewer multigrid cycles at 513; the films move by at
+    /// most 2.5e-5 of themselves).
     /// Against a film tolerance of 1e-6, over the paper's flat and roller histories at
     /// 513 nodes and 0.5° of cam (241 levels each), the transient minimum and central films
     /// differ by at most 2.0e-5 (flat) and 1.7e-5 (roller) of themselves (the discretisation
