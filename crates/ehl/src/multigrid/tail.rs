@@ -17,20 +17,26 @@
 //! `b_j = r_j(P⁰) + (ε_{j−½} P⁰_{j−1} − (ε_{j−½} + ε_{j+½}) P⁰_j + ε_{j+½} P⁰_{j+1})/Δ²`,
 //!
 //! with `r_j` the residual of `crate::problem::Level::residual_at`, `ε_{j±½}` the means of
-//! neighbouring nodes and `Δ` the spacing (Hertzian units). The tail is the complementarity
-//! problem `P ≥ 0`, `r(P) ≥ 0`, `P·r(P) = 0` on the nodes between the inner node `I` (the
-//! first, from the end of the domain inwards, whose pressure is at least
-//! [`TINY`] of the largest; held at its value) and the end of the domain (`P = 0`). Its
-//! matrix is a tridiagonal M-matrix; with one free boundary (wet next to `I`, dry beyond),
-//! the solution is the Dirichlet problem on the `w` nodes next to `I` for the largest `w`
-//! whose solution is positive, found by bisection on `w` with a Thomas solve per trial:
-//! `O(m log m)` for a tail of `m` nodes.
+//! neighbouring nodes and `Δ` the spacing (Hertzian units). A tail is a run of nodes whose
+//! pressure is below [`TINY`] of the grid's largest, between two nodes above it or the ends
+//! of the domain (`P = 0`), whose pressures are held. On it the pressure solves the linear
+//! complementarity problem `P ≥ 0`, `r(P) ≥ 0`, `P·r(P) = 0`, whose matrix `−∂r/∂P` is a
+//! symmetric tridiagonal M-matrix. Its solution is wet next to each held end and dry between
+//! (or wet throughout): the dry zone decouples the two wet zones, and each has one free
+//! boundary, the largest zone whose Dirichlet problem (zero pressure beyond it) has a positive
+//! solution, found by bisection with one Thomas solve per trial: `O(m log m)` for `m` nodes
+//! ([`solve_lcp`]). A tail of another shape (a wet island inside the dry zone) is left to the
+//! walk and the Newton steps.
 //!
-//! Reference: the projected solution of a tridiagonal linear complementarity problem with a
-//! single free boundary, as in Brennan & Schwartz, "The valuation of American put options",
-//! *J. Finance* 32 (1977) 449–462 (there by a projected sweep, here by bisection on the
-//! boundary); Cryer, "The solution of a quadratic programming problem using systematic
-//! overrelaxation", *SIAM J. Control* 9 (1971) 385–392, for the M-matrix obstacle problem.
+//! A tail is settled only where one of its dry nodes asks for pressure (`r_j < 0`), before a
+//! Newton step, which then corrects the frozen coefficients.
+//!
+//! References: C. W. Cryer, "The solution of a quadratic programming problem using
+//! systematic overrelaxation", *SIAM J. Control* 9 (1971) 385–392 (the M-matrix obstacle
+//! problem and its projected Gauss–Seidel solution, the oracle of the tests); the single free
+//! boundary of a tridiagonal complementarity problem is also what M. J. Brennan &
+//! E. S. Schwartz, "The valuation of American put options", *J. Finance* 32 (1977) 449–462,
+//! solve by a projected sweep.
 
 use crate::problem::{Coefficients, Level};
 
