@@ -18,17 +18,7 @@ fn history(kind: FollowerKind) -> Vec<TimeLevel> {
     let opts = CycleOptions::default();
     let grid = angle_grid(&train, opts.step_deg).expect("grid");
     let h = train.contact_history(opts.rpm, &grid).expect("history");
-    h.rows
-        .iter()
-        .filter(|r| r.load_per_length_n_per_m > 0.0 && r.reduced_radius_m > 0.0)
-        .map(|r| TimeLevel {
-            t: r.time_s,
-            load_per_length: r.load_per_length_n_per_m,
-            radius: r.reduced_radius_m,
-            u_e: r.u_e_m_per_s,
-            u_s: r.u_s_m_per_s,
-        })
-        .collect()
+    cycle::time_levels(&h).0
 }
 
 fn main() {

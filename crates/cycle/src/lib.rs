@@ -47,7 +47,7 @@ pub use friction::{ContactFriction, FrictionOptions, FrictionRow, Roughness};
 use std::time::Instant;
 use thiserror::Error;
 use valvetrain::torque::{CamGeometry, RevolutionEnergy};
-use valvetrain::{AngleGrid, ContactHistory, ValveTrain, ValveTrainError};
+use valvetrain::{AngleGrid, ContactHistory, ContactRow, ValveTrain, ValveTrainError};
 
 pub use ehl::transient::Profile;
 
@@ -450,6 +450,35 @@ pub fn run_cycle_with(
     result
 }
 
+/// Whether a row of a contact history is in contact: load and radius positive and finite.
+fn in_contact(r: &ContactRow) -> bool {
+    r.load_per_length_n_per_m > 0.0
+        && r.reduced_radius_m > 0.0
+        && r.load_per_length_n_per_m.is_finite()
+        && r.reduced_radius_m.is_finite()
+}
+
+/// The time levels of a contact history, one per row in contact (load and radius positive
+/// and finite), with the indices of those rows.
+pub fn time_levels(history: &ContactHistory) -> (Vec<TimeLevel>, Vec<usize>) {
+    history
+        .rows
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| in_contact(r))
+        .map(|(i, r)| {
+            let level = TimeLevel {
+                t: r.time_s,
+                load_per_length: r.load_per_length_n_per_m,
+                radius: r.reduced_radius_m,
+                u_e: r.u_e_m_per_s,
+                u_s: r.u_s_m_per_s,
+            };
+            (level, i)
+        })
+        .unzip()
+}
+
 /// The coupling on its own: the three film predictions through a given contact history (rows
 /// with load ≤ 0 or radius ≤ 0 are angles without contact; the rows in contact must be
 /// contiguous for the transient run to be meaningful, which separation checks guarantee).
@@ -459,27 +488,13 @@ pub fn run_history(
     opts: &CycleOptions,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<CycleResult, CycleError> {
-    let mut levels = Vec::new();
-    let mut rows_idx = Vec::new();
-    let mut no_contact = Vec::new();
-    for (i, r) in history.rows.iter().enumerate() {
-        if r.load_per_length_n_per_m > 0.0
-            && r.reduced_radius_m > 0.0
-            && r.load_per_length_n_per_m.is_finite()
-            && r.reduced_radius_m.is_finite()
-        {
-            levels.push(TimeLevel {
-                t: r.time_s,
-                load_per_length: r.load_per_length_n_per_m,
-                radius: r.reduced_radius_m,
-                u_e: r.u_e_m_per_s,
-                u_s: r.u_s_m_per_s,
-            });
-            rows_idx.push(i);
-        } else {
-            no_contact.push(r.theta_rad.to_degrees());
-        }
-    }
+    let (levels, rows_idx) = time_levels(&history);
+    let no_contact: Vec<f64> = history
+        .rows
+        .iter()
+        .filter(|r| !in_contact(r))
+        .map(|r| r.theta_rad.to_degrees())
+        .collect();
     if levels.is_empty() {
         return Err(CycleError::NoContact);
     }
