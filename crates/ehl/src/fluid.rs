@@ -41,6 +41,12 @@ pub struct FluidState {
 pub trait Fluid: Sync {
     /// The properties at gauge pressure `p` (Pa), film `h` (m) and sliding speed `u_s` (m/s).
     fn state(&self, p: f64, h: f64, u_s: f64) -> FluidState;
+
+    /// The same fluid as the concrete [`Rheology`], where it is one: the solvers' loops over
+    /// the nodes then call it directly (inlined) instead of through the trait object.
+    fn as_rheology(&self) -> Option<&Rheology> {
+        None
+    }
 }
 
 impl Fluid for Rheology {
@@ -55,6 +61,10 @@ impl Fluid for Rheology {
             d_ln_flow_dp: 0.0,
             d_ln_flow_dh: 0.0,
         }
+    }
+
+    fn as_rheology(&self) -> Option<&Rheology> {
+        Some(self)
     }
 }
 

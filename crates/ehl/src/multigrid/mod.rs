@@ -333,6 +333,9 @@ pub(crate) struct Hierarchy {
     p_start: Vec<f64>,
     /// The last line search: the step length kept and whether the merit rose.
     last_step: (f64, bool),
+    /// The measure ([`Level::measure`]) of the state the last line search accepted as a
+    /// trial, while that state stands.
+    trial_measure: Option<(f64, f64)>,
     /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
     coarsest: usize,
 }
@@ -436,6 +439,7 @@ impl Hierarchy {
             p_ls: vec![0.0; nodes],
             p_start: vec![0.0; nodes],
             last_step: (0.0, false),
+            trial_measure: None,
             coarsest,
         })
     }
@@ -782,7 +786,14 @@ impl Hierarchy {
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
             // Line search on the merit.
-            let mut accepted = self.line_search(k, c, fluid, stop.tolerance);
+            let phi0 = self.direction_merit(k);
+            let mut accepted = self.line_search(k, c, fluid, stop.tolerance, Some(phi0));
+            // The measure of the trial the line search kept, while no later change replaces it.
+            let searched = if accepted {
+                self.trial_measure.take()
+            } else {
+                None
+            };
             if !accepted && self.project_predicted_cavitation(k, c, fluid) {
                 // The step drives nodes below zero pressure: they are set to zero (the
                 // cavitation the step predicts) and the next step is taken from there.
@@ -813,7 +824,10 @@ impl Hierarchy {
             accepted |= watchdog_kept;
             out.watchdog_steps += watchdog_steps;
             let lv = &self.levels[k];
-            let (r, l) = lv.measure(c);
+            let (r, l) = match searched {
+                Some(m) if step_length >= 1.0 => m,
+                _ => lv.measure(c),
+            };
             known = Some((r, l));
             (out.residual, out.load_error) = (r, l);
             out.history.push(r);
@@ -1010,10 +1024,15 @@ impl Hierarchy {
                 let rep = self.newton_direction(k, c, fluid, cp, opts);
                 w.cycles += rep.iterations;
                 w.steps += 1;
-                if !self.line_search(k, c, fluid, tolerance) {
+                let phi0 = self.direction_merit(k);
+                if !self.line_search(k, c, fluid, tolerance, Some(phi0)) {
                     break;
                 }
-                if self.levels[k].merit(c) < target {
+                let merit = match self.trial_measure.take() {
+                    Some((r, l)) => Level::merit_of(r, l),
+                    None => self.levels[k].merit(c),
+                };
+                if merit < target {
                     w.kept = true;
                     return w;
                 }
@@ -1068,10 +1087,26 @@ impl Hierarchy {
                 cp.omega_gs,
                 cp.omega_ja,
             );
-            if !self.line_search(k, c, fluid, tolerance) {
+            if !self.line_search(k, c, fluid, tolerance, None) {
                 break;
             }
         }
+    }
+
+    /// The line search's merit at the state of the last Newton direction of grid `k`: the
+    /// weighted norm of its right-hand side (the residuals and the load error at that state).
+    fn direction_merit(&self, k: usize) -> f64 {
+        let n = self.levels[k].n;
+        let mut s = 0.0;
+        for (w, r) in self.weights[..n - 1].iter().zip(&self.rhs[..n - 1]).skip(1) {
+            if *w > 0.0 {
+                let q = w * r;
+                s += q * q;
+            }
+        }
+        let q = self.load_weight * self.rhs[n];
+        let v = (s + q * q).sqrt();
+        if v.is_finite() { v } else { f64::INFINITY }
     }
 
     /// `P ← max(P + t δP, 0)`, `H₀ ← H₀ + t δH₀` on grid `k` for the first `t = 1, ½, … ¹⁄₃₂` that
@@ -1086,12 +1121,14 @@ impl Hierarchy {
         c: &Coefficients,
         fluid: &dyn Fluid,
         tolerance: f64,
+        phi0: Option<f64>,
     ) -> bool {
         let lv = &mut self.levels[k];
         let n = lv.n;
         let held = &self.lins[k].lin.held;
         let weights = &self.weights[..n];
         let wl = self.load_weight;
+        let finite = |v: f64| if v.is_finite() { v } else { f64::INFINITY };
         let phi = |lv: &Level| -> f64 {
             let mut s = 0.0;
             for (i, w) in weights.iter().enumerate().take(n - 1).skip(1) {
@@ -1101,10 +1138,31 @@ impl Hierarchy {
                 }
             }
             let q = wl * (lv.load_target - lv.load());
-            let v = (s + q * q).sqrt();
-            if v.is_finite() { v } else { f64::INFINITY }
+            finite((s + q * q).sqrt())
         };
-        let phi0 = phi(lv);
+        // The merit of a trial and its measure ([`Level::measure`]) from one evaluation of
+        // the residuals: the same sums, in the same order, as the two computed apart.
+        let phi_and_measure = |lv: &Level| -> (f64, (f64, f64)) {
+            let mut s = 0.0;
+            let measure = lv.measure_with(c, |i, r| {
+                let w = weights[i];
+                if w > 0.0 {
+                    let q = w * r;
+                    s += q * q;
+                }
+            });
+            let q = wl * (lv.load_target - lv.load());
+            (finite((s + q * q).sqrt()), measure)
+        };
+        // At the state of the Newton direction its right-hand side holds the residuals.
+        let phi0 = match phi0 {
+            Some(v) => {
+                debug_assert_eq!(v.to_bits(), phi(lv).to_bits());
+                v
+            }
+            None => phi(lv),
+        };
+        self.trial_measure = None;
         let p_save = &mut self.p_save[..n];
         p_save.copy_from_slice(&lv.p);
         let h0_save = lv.h0;
@@ -1125,9 +1183,13 @@ impl Hierarchy {
             // A state that carries (almost) no load is not a step: nothing would be left to
             // linearise about.
             let film_ok = (film > 0.0 || film >= film0) && lv.load() >= LEAST_LOAD * lv.load_target;
-            if film_ok && (phi(lv) <= phi0 * (1.0 - 1e-4 * t) || lv.merit(c) < 0.1 * tolerance) {
-                self.last_step = (t, false);
-                return true;
+            if film_ok {
+                let (phi_t, (r, l)) = phi_and_measure(lv);
+                if phi_t <= phi0 * (1.0 - 1e-4 * t) || Level::merit_of(r, l) < 0.1 * tolerance {
+                    self.last_step = (t, false);
+                    self.trial_measure = Some((r, l));
+                    return true;
+                }
             }
             t *= 0.5;
         }

@@ -42,6 +42,9 @@ pub(crate) struct Smoother {
     /// `K_{|o−2−d|}/π` at `[d + w + 1][o]`, `d = −w−1 … w+1`, `o = 0 … 4`: the elastic part
     /// of the Jacobian entry `J(i, i + d)` is `−Σ_o g_{i,o}` times row `d` of it.
     km: [[f64; 5]; 2 * HALF_BAND + 3],
+    /// The same table transposed, `kt[o][d + w + 1] = km[d + w + 1][o]`, for the assembly's
+    /// loop over the offsets `o`.
+    kt: [[f64; 2 * HALF_BAND + 3]; 5],
     /// The rows `lo..hi` (interior rows, `r = i − 1`) from the first to the last node that is
     /// not held: the banded system is assembled and solved on them alone (the rows outside are
     /// the identity, decoupled from the rest, and their change is zero).
@@ -59,6 +62,7 @@ impl Smoother {
             jd: vec![false; n],
             held: vec![true; n],
             km: kernel_rows(dx),
+            kt: transpose(&kernel_rows(dx)),
             lo: 0,
             hi: 0,
             ready: false,
@@ -68,6 +72,7 @@ impl Smoother {
     /// Sets the grid spacing (the kernel values of the band).
     pub fn set_dx(&mut self, dx: f64) {
         self.km = kernel_rows(dx);
+        self.kt = transpose(&self.km);
     }
 
     /// Assembles and factors `(J T)_w` for the linearisation `lin` of `lv`; `switch` is κ and
@@ -107,7 +112,7 @@ impl Smoother {
         };
         (self.lo, self.hi) = (lo, hi);
         self.band.reset(hi - lo);
-        let mut jrow = [0.0; 2 * HALF_BAND + 3];
+        const WIDTH: usize = 2 * HALF_BAND + 3;
         for r in lo..hi {
             let i = r + 1;
             if self.held[i] {
@@ -116,22 +121,19 @@ impl Smoother {
             }
             // J(i, i + d) for d = −w−1 … w+1 (the distributive columns need one more on each
             // side), zero on held columns and outside the interior: the local part plus
-            // −Σ_o g_{i,o} K_{|o−2−d|}/π (the Jacobian entry of `crate::problem::linearise`).
+            // −Σ_o g_{i,o} K_{|o−2−d|}/π (the Jacobian entry of `crate::problem::linearise`),
+            // the terms subtracted in the order of `o`.
             let (g, loc) = (&lin.g[i], &lin.loc[i]);
-            for (k, (jv, km)) in jrow.iter_mut().zip(&self.km).enumerate() {
-                let mut v = if (w - 1..=w + 3).contains(&k) {
-                    loc[k + 1 - w]
-                } else {
-                    0.0
-                };
-                if elastic {
-                    for (go, kk) in g.iter().zip(km) {
-                        v -= go * kk;
+            let mut jrow = [0.0; WIDTH];
+            jrow[w - 1..=w + 3].copy_from_slice(loc);
+            if elastic {
+                for (go, kt) in g.iter().zip(&self.kt) {
+                    for (jv, kk) in jrow.iter_mut().zip(kt) {
+                        *jv -= go * kk;
                     }
                 }
-                *jv = v;
             }
-            // Zero on held columns and outside the interior.
+            // Zero on held columns and outside the interior (column `j = i + k − w − 1`).
             for (k, jv) in jrow.iter_mut().enumerate() {
                 let j = (i + k).wrapping_sub(w + 1);
                 if j < 1 || j > n - 2 || self.held[j] {
@@ -139,20 +141,20 @@ impl Smoother {
                 }
             }
             let mut any = false;
-            for col in r.saturating_sub(w).max(lo)..=(r + w).min(hi - 1) {
+            let (c0, c1) = (r.saturating_sub(w).max(lo), (r + w).min(hi - 1));
+            for col in c0..=c1 {
                 let j = col + 1;
-                if self.held[j] {
-                    continue;
-                }
                 let k = col + w + 1 - r;
-                let v = if self.jd[j] {
+                // A held column's entry is zero already (`jrow[k]`), its distributive
+                // neighbours are not used.
+                let v = if self.held[j] {
+                    0.0
+                } else if self.jd[j] {
                     jrow[k] - 0.5 * (jrow[k - 1] + jrow[k + 1])
                 } else {
                     jrow[k]
                 };
-                if v != 0.0 {
-                    any = true;
-                }
+                any |= v != 0.0;
                 self.band.set(r - lo, col - lo, v);
             }
             if !any {
@@ -208,6 +210,11 @@ impl Smoother {
     pub fn held(&self) -> &[bool] {
         &self.held
     }
+}
+
+/// The table [`Smoother::kt`] from [`Smoother::km`].
+fn transpose(km: &[[f64; 5]; 2 * HALF_BAND + 3]) -> [[f64; 2 * HALF_BAND + 3]; 5] {
+    std::array::from_fn(|o| std::array::from_fn(|k| km[k][o]))
 }
 
 /// The table [`Smoother::km`] for a grid of spacing `dx`.

@@ -199,22 +199,39 @@ impl Level {
             self.pa.fill(0.0);
             self.pa_h.fill(0.0);
         }
-        for i in 0..self.n {
-            let hh = self.h[i].max(0.0);
-            let s = fluid.state(self.p[i] * c.p_h, hh * c.film_scale, c.u_s);
-            self.rho[i] = s.rho;
-            self.eta[i] = s.eta;
-            self.d_rho[i] = s.d_rho_dp * c.p_h;
+        match fluid.as_rheology() {
+            Some(r) => self.fill_fluid(c, r),
+            None => self.fill_fluid(c, fluid),
+        }
+    }
+
+    /// The fluid fields of [`Self::update_fluid`] node by node, for a fluid type known here
+    /// (so that its laws are inlined into the loop).
+    fn fill_fluid<F: Fluid + ?Sized>(&mut self, c: &Coefficients, fluid: &F) {
+        let n = self.n;
+        let (p, h) = (&self.p[..n], &self.h[..n]);
+        let (rho, eta, d_rho) = (&mut self.rho[..n], &mut self.eta[..n], &mut self.d_rho[..n]);
+        let (eps, eps_p, eps_h) = (
+            &mut self.eps[..n],
+            &mut self.eps_p[..n],
+            &mut self.eps_h[..n],
+        );
+        for i in 0..n {
+            let hh = h[i].max(0.0);
+            let s = fluid.state(p[i] * c.p_h, hh * c.film_scale, c.u_s);
+            rho[i] = s.rho;
+            eta[i] = s.eta;
+            d_rho[i] = s.d_rho_dp * c.p_h;
             let e = s.rho * s.flow * hh * hh * hh / (s.eta * c.lambda);
-            if e.is_finite() && e > 0.0 {
-                self.eps[i] = e;
-                self.eps_p[i] = e * c.p_h * (s.d_rho_dp / s.rho - s.d_ln_eta_dp + s.d_ln_flow_dp);
-                self.eps_h[i] = e * (3.0 / hh + s.d_ln_flow_dh * c.film_scale);
+            (eps[i], eps_p[i], eps_h[i]) = if e.is_finite() && e > 0.0 {
+                (
+                    e,
+                    e * c.p_h * (s.d_rho_dp / s.rho - s.d_ln_eta_dp + s.d_ln_flow_dp),
+                    e * (3.0 / hh + s.d_ln_flow_dh * c.film_scale),
+                )
             } else {
-                self.eps[i] = 0.0;
-                self.eps_p[i] = 0.0;
-                self.eps_h[i] = 0.0;
-            }
+                (0.0, 0.0, 0.0)
+            };
         }
     }
 
@@ -262,9 +279,17 @@ impl Level {
     /// decided, counts as much as a long inlet whose Poiseuille terms are many orders of
     /// magnitude larger. Newton and the multigrid stop on this same measure.
     pub fn measure(&self, c: &Coefficients) -> (f64, f64) {
+        self.measure_with(c, |_, _| {})
+    }
+
+    /// [`Self::measure`], handing each interior node's residual `r_i` to `each(i, r_i)` on the
+    /// way (one evaluation of the residuals for the measure and another sum over them).
+    #[inline]
+    pub fn measure_with(&self, c: &Coefficients, mut each: impl FnMut(usize, f64)) -> (f64, f64) {
         let (mut rr, mut count) = (0.0, 0usize);
         for i in 1..self.n - 1 {
             let r = self.residual_at(i, c);
+            each(i, r);
             if self.p[i] > 0.0 || r < 0.0 {
                 let q = r / self.term_scale(i, c).max(1e-300);
                 rr += q * q;
