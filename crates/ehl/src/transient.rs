@@ -444,7 +444,11 @@ struct History {
 /// the grid extended with zero pressure over the points asked for, by one FFT product (the
 /// direct sum over the nodes at each point outside costs O(N) a point).
 struct FarField {
-    deflection: FftDeflection,
+    /// FFT products of increasing length, the last `cap` long: an extension is computed on
+    /// the shortest that holds it (the pressure zero-padded beyond it changes nothing), since
+    /// a domain that moves a little from one level to the next extends the grid by a few
+    /// nodes, not by `cap`.
+    deflections: Vec<FftDeflection>,
     /// Pressure (Hertzian units of the past level) on the extended grid, zero-padded.
     p: Vec<f64>,
     /// Its deflection (m) on the extended grid.
@@ -454,11 +458,41 @@ struct FarField {
 impl FarField {
     /// Room for an extended grid of `cap` nodes.
     fn new(cap: usize) -> Self {
+        // Lengths cap/2 · (1 + 1/16, 1 + 1/8, 1 + 1/4, 1 + 1/2, 2).
+        let half = cap / 2;
+        let mut lengths: Vec<usize> = [16, 8, 4, 2]
+            .iter()
+            .map(|d| half + half / d)
+            .filter(|&l| l >= 1 && l < cap)
+            .collect();
+        lengths.push(cap);
+        lengths.dedup();
         Self {
-            deflection: FftDeflection::new(cap),
+            deflections: lengths.into_iter().map(FftDeflection::new).collect(),
             p: vec![0.0; cap],
             v: vec![0.0; cap],
         }
+    }
+
+    /// The deflection on the spacing `dx` (Hertzian units) of the first
+    /// [`Self::length_for`]`(m)` nodes of `p` (zero beyond the extension's `m`) into `v`.
+    fn deflect(&mut self, m: usize, dx: f64) {
+        let d = self
+            .deflections
+            .iter_mut()
+            .find(|d| d.len() >= m)
+            .expect("an extension within the capacity");
+        let l = d.len();
+        d.apply(&self.p[..l], dx, &mut self.v[..l]);
+    }
+
+    /// The length of the product that [`Self::deflect`] uses for `m` nodes.
+    fn length_for(&self, m: usize) -> usize {
+        self.deflections
+            .iter()
+            .map(|d| d.len())
+            .find(|&l| l >= m)
+            .unwrap_or(self.p.len())
     }
 }
 
@@ -487,11 +521,12 @@ impl History {
         let inside = k_lo == 0 && k_hi == n as isize - 1;
         if !inside {
             let off = (-k_lo) as usize;
-            far.p.fill(0.0);
+            let l = far.length_for(m);
+            far.p[..l].fill(0.0);
             for (q, &pj) in far.p[off..off + n].iter_mut().zip(&self.p) {
                 *q = pj / self.p_h;
             }
-            far.deflection.apply(&far.p, dx / self.b, &mut far.v);
+            far.deflect(m, dx / self.b);
             let scale = -self.b * self.b / self.radius;
             for v in &mut far.v[..m] {
                 *v *= scale;
