@@ -825,7 +825,13 @@ impl Hierarchy {
             out.watchdog_steps += watchdog_steps;
             let lv = &self.levels[k];
             let (r, l) = match searched {
-                Some(m) if step_length >= 1.0 => m,
+                Some(m) if step_length >= 1.0 => {
+                    debug_assert!({
+                        let (r, l) = lv.measure(c);
+                        (r.to_bits(), l.to_bits()) == (m.0.to_bits(), m.1.to_bits())
+                    });
+                    m
+                }
                 _ => lv.measure(c),
             };
             known = Some((r, l));
