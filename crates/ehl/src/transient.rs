@@ -474,25 +474,20 @@ impl FarField {
         }
     }
 
-    /// The deflection on the spacing `dx` (Hertzian units) of the first
-    /// [`Self::length_for`]`(m)` nodes of `p` (zero beyond the extension's `m`) into `v`.
-    fn deflect(&mut self, m: usize, dx: f64) {
-        let d = self
-            .deflections
-            .iter_mut()
-            .find(|d| d.len() >= m)
-            .expect("an extension within the capacity");
-        let l = d.len();
-        d.apply(&self.p[..l], dx, &mut self.v[..l]);
-    }
-
-    /// The length of the product that [`Self::deflect`] uses for `m` nodes.
-    fn length_for(&self, m: usize) -> usize {
+    /// The shortest product that holds an extended grid of `m ≤ cap` nodes.
+    fn product_for(&self, m: usize) -> usize {
         self.deflections
             .iter()
-            .map(|d| d.len())
-            .find(|&l| l >= m)
-            .unwrap_or(self.p.len())
+            .position(|d| d.len() >= m)
+            .expect("an extension within the capacity")
+    }
+
+    /// The deflection by product `k` on the spacing `dx` (Hertzian units) of the first
+    /// `deflections[k].len()` nodes of `p` into `v`.
+    fn deflect(&mut self, k: usize, dx: f64) {
+        let d = &mut self.deflections[k];
+        let l = d.len();
+        d.apply(&self.p[..l], dx, &mut self.v[..l]);
     }
 }
 
@@ -521,12 +516,12 @@ impl History {
         let inside = k_lo == 0 && k_hi == n as isize - 1;
         if !inside {
             let off = (-k_lo) as usize;
-            let l = far.length_for(m);
-            far.p[..l].fill(0.0);
+            let k = far.product_for(m);
+            far.p[..far.deflections[k].len()].fill(0.0);
             for (q, &pj) in far.p[off..off + n].iter_mut().zip(&self.p) {
                 *q = pj / self.p_h;
             }
-            far.deflect(m, dx / self.b);
+            far.deflect(k, dx / self.b);
             let scale = -self.b * self.b / self.radius;
             for v in &mut far.v[..m] {
                 *v *= scale;
