@@ -730,6 +730,7 @@ pub fn run_history(
                     *step,
                     match source.as_ref() {
                         EhlError::NotConverged { residual, .. } => Some(*residual),
+                        EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
                         EhlError::Unresolved { residual, .. } => *residual,
                         _ => None,
                     },

@@ -15,7 +15,8 @@
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
 //! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
 //! watchdog took K Newton steps after it and kept / dropped them). Per cell it prints the Newton steps on the
-//! finest grid, or the error kind (`nc` not converged, `un` unresolved, `fc` film collapsed,
+//! finest grid, or the error kind (`nc` not converged, `ov` not converged where the viscosity
+//! overflows double precision, `un` unresolved, `fc` film collapsed,
 //! `dv` diverged); per grid a summary: cells converged, Newton steps and multigrid cycles on
 //! the finest grid, work units (one FFT deflection on the finest grid) and wall time, each
 //! as median and largest over the converged cells.
@@ -158,6 +159,7 @@ fn main() {
                     }
                     Err(EhlError::NotConverged { .. }) => "nc".into(),
                     Err(EhlError::Unresolved { .. }) => "un".into(),
+                    Err(EhlError::ViscosityOverflow { .. }) => "ov".into(),
                     Err(EhlError::FilmCollapsed { .. }) => "fc".into(),
                     Err(EhlError::Diverged { .. }) => "dv".into(),
                     Err(e) => format!("?{e}"),

@@ -29,6 +29,30 @@ pub enum EhlError {
         /// The tolerance asked for.
         tolerance: f64,
     },
+    /// The iteration did not converge, and the state it stopped at holds a pressurised node
+    /// whose viscosity overflows double precision (`η/η₀ > 1.8e308`, `αp > 709.8` for
+    /// Barus): at high Moes L on a fine grid the outlet pressure spike, a one-node feature
+    /// whose height grows with the grid, reaches pressures no floating-point viscosity holds,
+    /// and the flow coefficient and its derivatives there are zero, so that the linearisation
+    /// is no model of the equation. On the Moes map's cells that stop so (M = 20 and 200 at
+    /// L = 30 on 65537 nodes) the films are converged on coarser grids (`docs/steady.md`).
+    #[error(
+        "solver did not converge after {cycles} Newton steps: the viscosity overflows double precision where P >= {overflow_pressure:.3} p_H ({nodes} of the pressurised nodes; largest pressure P = {p_max:.3} p_H; an outlet pressure spike grows with the grid: solve on fewer nodes): residual {residual:.3e}, load error {load_error:.3e}"
+    )]
+    ViscosityOverflow {
+        /// Newton steps performed on the finest grid.
+        cycles: usize,
+        /// Pressurised nodes whose viscosity overflows.
+        nodes: usize,
+        /// Least pressure, in Hertzian pressures, of a node whose viscosity overflows.
+        overflow_pressure: f64,
+        /// Largest pressure of the state, in Hertzian pressures.
+        p_max: f64,
+        /// Relative residual reached.
+        residual: f64,
+        /// Relative load-balance error reached.
+        load_error: f64,
+    },
     /// The iteration produced a non-finite value (it diverged).
     #[error("solver diverged after {cycles} Newton steps ({what} lost)")]
     Diverged {

@@ -268,6 +268,7 @@ pub fn solve_steady(
         let res = resolution((xa, xb), nodes, guess);
         let residual = match &e {
             EhlError::NotConverged { residual, .. } => Some(*residual),
+            EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
             EhlError::Unresolved { residual, .. } => *residual,
             _ => None,
         };

@@ -1250,6 +1250,7 @@ impl Stepper<'_> {
         }
         let residual = match &e {
             EhlError::NotConverged { residual, .. } => Some(*residual),
+            EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
             EhlError::Unresolved { residual, .. } => *residual,
             _ => None,
         };

@@ -122,7 +122,10 @@ fn map(n: usize, ms: &[f64], ls: &[f64]) -> (Vec<(f64, f64, EhlError)>, usize) {
                 }
                 Err(e) => {
                     match &e {
-                        EhlError::NotConverged { residual, .. } => assert!(residual.is_finite()),
+                        EhlError::NotConverged { residual, .. }
+                        | EhlError::ViscosityOverflow { residual, .. } => {
+                            assert!(residual.is_finite())
+                        }
                         EhlError::Unresolved {
                             residual, nodes, ..
                         } => {

@@ -731,6 +731,23 @@ impl Hierarchy {
             });
         }
         if !info.converged {
+            // A viscosity law that overflows where the fluid is pressurised: the grid is
+            // beyond what it can carry in floating point.
+            let (nodes, overflow) =
+                l.p.iter()
+                    .zip(&l.eta)
+                    .filter(|(p, eta)| **p > 0.0 && !eta.is_finite())
+                    .fold((0, f64::INFINITY), |(k, m), (p, _)| (k + 1, m.min(*p)));
+            if nodes > 0 {
+                return Err(EhlError::ViscosityOverflow {
+                    cycles: info.iterations,
+                    nodes,
+                    overflow_pressure: overflow,
+                    p_max: l.p.iter().copied().fold(0.0, f64::max),
+                    residual: info.residual,
+                    load_error: info.load_error,
+                });
+            }
             return Err(EhlError::NotConverged {
                 cycles: info.iterations,
                 residual: info.residual,
@@ -1456,5 +1473,55 @@ mod tests {
         for (a, b) in again.iter().zip(&films).skip(1) {
             assert!((a / b - 1.0).abs() < 1e-5, "{again:?} vs {films:?}");
         }
+    }
+    /// A solve that stops unconverged at a state where the viscosity of a pressurised node
+    /// overflows (Barus `αp > 709.8`; at M = 200, L = 30 `α p_H = 169`, so from P = 4.19) is
+    /// reported as `ViscosityOverflow` with the node count and the pressures; without the
+    /// overflow it is `NotConverged`, and a converged solve is reported as such either way.
+    #[test]
+    fn an_unconverged_state_whose_viscosity_overflows_says_so() {
+        let opts = MultigridOptions::default();
+        let (mut h, c, fluid, guess) = problem(200.0, 30.0, 257);
+        h.finest_mut().hertzian_start(&c, &fluid, guess);
+        let mut p = h.p().to_vec();
+        let x = h.x().to_vec();
+        let spike = x.iter().position(|x| *x >= 0.9).unwrap();
+        p[spike] = 6.0;
+        p[spike + 1] = 5.0;
+        let h0 = h.h0();
+        h.set_state(&p, h0, &c, &fluid);
+        let unconverged = Outcome {
+            iterations: 7,
+            residual: 1e-3,
+            load_error: 2e-4,
+            ..Outcome::default()
+        };
+        match h.report(unconverged.clone(), &opts) {
+            Err(EhlError::ViscosityOverflow {
+                cycles,
+                nodes,
+                overflow_pressure,
+                p_max,
+                residual,
+                load_error,
+            }) => {
+                assert_eq!((cycles, nodes), (7, 2));
+                assert_eq!((overflow_pressure, p_max), (5.0, 6.0));
+                assert_eq!((residual, load_error), (1e-3, 2e-4));
+            }
+            other => panic!("expected ViscosityOverflow, got {other:?}"),
+        }
+        let converged = Outcome {
+            converged: true,
+            ..unconverged.clone()
+        };
+        assert!(h.report(converged, &opts).is_ok());
+        p[spike] = 4.0;
+        p[spike + 1] = 3.0;
+        h.set_state(&p, h0, &c, &fluid);
+        assert!(matches!(
+            h.report(unconverged, &opts),
+            Err(EhlError::NotConverged { cycles: 7, .. })
+        ));
     }
 }
