@@ -1,7 +1,7 @@
 //! Steady solve (`ehl::solve_steady`, default options: the Newton–multigrid solver with its
 //! full-multigrid start, `Solver::Multigrid`) at the textbook case M = 20, L = 10 on
 //! N = 257 … 16385 nodes, and at the cam-regime case M = 1, L = 15 and the moderate case
-//! M = 5, L = 5 on N = 257 … 4097.
+//! M = 5, L = 5 on N = 257 … 16385.
 //!
 //! `cargo bench -p ehl --bench steady`. Each point's throughput is in nodes, so criterion
 //! prints `thrpt` in nodes per second next to the time: its inverse is the time per node,
@@ -40,8 +40,8 @@ fn steady(c: &mut Criterion) {
             10.0,
             &[257, 513, 1025, 2049, 4097, 8193, 16385],
         ),
-        ("M1_L15", 1.0, 15.0, &[257, 1025, 4097]),
-        ("M5_L5", 5.0, 5.0, &[257, 1025, 4097]),
+        ("M1_L15", 1.0, 15.0, &[257, 1025, 4097, 16385]),
+        ("M5_L5", 5.0, 5.0, &[257, 1025, 4097, 16385]),
     ];
     for (name, m, l, sizes) in cases {
         let (contact, lub) = case(m, l);
