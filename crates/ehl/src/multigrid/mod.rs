@@ -19,7 +19,8 @@
 //!   and the correction `(δP, δH₀)` of `A z = r` is found by FGMRES preconditioned by multigrid
 //!   cycles on the linearised equations (`linear`, with the banded relaxation of
 //!   `smoother` and the exact bordered solve on the coarsest grid), to a relative residual
-//!   [`MultigridOptions::linear_tolerance`]. Before the linearisation the pressure tails far
+//!   [`MultigridOptions::linear_tolerance`] (near convergence no tighter than it takes to
+//!   bring the residual to a tenth of the tolerance, `forcing_term`). Before the linearisation the pressure tails far
 //!   from the contact (below 10⁻⁴ of the largest pressure) where a dry node asks for pressure
 //!   are solved as one-dimensional obstacle problems (`tail`), and each free boundary is
 //!   walked into the cavitated zone as far as the equations ask for pressure (kept if it does
@@ -91,7 +92,8 @@ pub struct MultigridOptions {
     /// Tolerance on the estimated algebraic error of `H₀`, the central and the minimum film,
     /// relative to the minimum film.
     pub film_tolerance: f64,
-    /// Relative residual to which each Newton step's linear system is solved.
+    /// Relative residual to which each Newton step's linear system is solved (looser where
+    /// that would take the residual below a tenth of [`Self::tolerance`]: `forcing_term`).
     pub linear_tolerance: f64,
     /// Largest number of FGMRES iterations (multigrid cycles) per Newton step.
     pub krylov_iterations: usize,
@@ -373,6 +375,21 @@ fn coarsest_linear_level(levels: &[Level]) -> usize {
                 .rposition(|l| l.n <= DENSE_MAX_NODES)
                 .unwrap_or(0),
         )
+}
+
+/// The relative residual to which a Newton step's linear system is solved from a state of
+/// merit `merit`: `linear_tolerance`, but no tighter than it takes to bring the residual to a
+/// tenth of the nonlinear `tolerance`, and at most ½. Near convergence the residual is then not
+/// driven far below what the stopping test asks (Kelley, *Iterative Methods for Linear and
+/// Nonlinear Equations*, SIAM 1995, §6.3: the forcing term's safeguard
+/// `η ≥ 0.5 τ/‖F‖`, here with a tenth for a margin); a residual near round-off, which the
+/// cycles reduce slowly, costs one cycle instead of several.
+fn forcing_term(linear_tolerance: f64, tolerance: f64, merit: f64) -> f64 {
+    if merit.is_finite() && merit > 0.0 {
+        (0.1 * tolerance / merit).clamp(linear_tolerance, 0.5_f64.max(linear_tolerance))
+    } else {
+        linear_tolerance
+    }
 }
 
 /// The least load, as a fraction of the target, of a state a step may lead to.
@@ -798,7 +815,11 @@ impl Hierarchy {
                 known = None;
             }
             let merit0 = self.extend_free_boundaries(k, c, fluid, known, opts.settle_tails);
-            let rep = self.newton_direction(k, c, fluid, &cp, opts);
+            let step_opts = MultigridOptions {
+                linear_tolerance: forcing_term(opts.linear_tolerance, stop.tolerance, merit0),
+                ..*opts
+            };
+            let rep = self.newton_direction(k, c, fluid, &cp, &step_opts);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
@@ -1523,5 +1544,37 @@ mod tests {
             h.report(unconverged, &opts),
             Err(EhlError::NotConverged { cycles: 7, .. })
         ));
+    }
+
+    /// The forcing term: the linear tolerance while the residual is far above the nonlinear
+    /// tolerance, a tenth of the tolerance over the merit near it, at most ½.
+    #[test]
+    fn the_forcing_term_stops_at_a_tenth_of_the_tolerance() {
+        assert_eq!(forcing_term(0.05, 1e-8, 1e-3), 0.05);
+        assert!((forcing_term(0.05, 1e-8, 1e-8) - 0.1).abs() < 1e-15);
+        assert_eq!(forcing_term(0.05, 1e-8, 1e-10), 0.5);
+        assert_eq!(forcing_term(0.05, 1e-8, f64::INFINITY), 0.05);
+        assert_eq!(forcing_term(0.05, 1e-8, 0.0), 0.05);
+        assert_eq!(forcing_term(0.8, 1e-8, 1e-12), 0.8);
+    }
+
+    /// In the cam regime on a fine grid (M = 1, L = 15 on 16385 nodes) the full-multigrid start
+    /// reaches the finest grid with a residual below the tolerance, and each grid of the pass
+    /// from 2049 nodes on starts near it: the forcing term's safeguard keeps their linear
+    /// solves from driving a residual near round-off down to 0.05 of itself (measured: 7
+    /// multigrid cycles on the finest grid with it, 12 without).
+    #[test]
+    fn near_the_tolerance_the_linear_solves_stop_early() {
+        let opts = MultigridOptions::default();
+        let (mut h, c, fluid, guess) = problem(1.0, 15.0, 16385);
+        let start = FmgStart::Hertzian {
+            central_film: guess,
+        };
+        let info = h
+            .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
+            .unwrap();
+        eprintln!("{} Newton steps, {} cycles", info.iterations, info.cycles);
+        assert!(info.converged);
+        assert!(info.cycles <= 8, "{info:?}");
     }
 }
