@@ -650,8 +650,8 @@ fn summarize(levels: &[TimeLevel], run: &TransientRun, failure: Option<&EhlError
             ),
         };
         let residual = match source {
-            EhlError::NotConverged { residual, .. } => Some(*residual),
-            EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
+            EhlError::NotConverged { residual, .. }
+            | EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
             EhlError::Unresolved { residual, .. } => *residual,
             _ => None,
         };

@@ -729,8 +729,8 @@ pub fn run_history(
                 EhlError::StepFailed { step, source, .. } => (
                     *step,
                     match source.as_ref() {
-                        EhlError::NotConverged { residual, .. } => Some(*residual),
-                        EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
+                        EhlError::NotConverged { residual, .. }
+                        | EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
                         EhlError::Unresolved { residual, .. } => *residual,
                         _ => None,
                     },

@@ -267,8 +267,8 @@ pub fn solve_steady(
     let unresolved = |e: EhlError, nodes: usize| -> EhlError {
         let res = resolution((xa, xb), nodes, guess);
         let residual = match &e {
-            EhlError::NotConverged { residual, .. } => Some(*residual),
-            EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
+            EhlError::NotConverged { residual, .. }
+            | EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
             EhlError::Unresolved { residual, .. } => *residual,
             _ => None,
         };

@@ -1249,8 +1249,8 @@ impl Stepper<'_> {
             return e;
         }
         let residual = match &e {
-            EhlError::NotConverged { residual, .. } => Some(*residual),
-            EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
+            EhlError::NotConverged { residual, .. }
+            | EhlError::ViscosityOverflow { residual, .. } => Some(*residual),
             EhlError::Unresolved { residual, .. } => *residual,
             _ => None,
         };

@@ -1495,6 +1495,7 @@ mod tests {
             assert!((a / b - 1.0).abs() < 1e-5, "{again:?} vs {films:?}");
         }
     }
+
     /// A solve that stops unconverged at a state where the viscosity of a pressurised node
     /// overflows (Barus `αp > 709.8`; at M = 200, L = 30 `α p_H = 169`, so from P = 4.19) is
     /// reported as `ViscosityOverflow` with the node count and the pressures; without the
