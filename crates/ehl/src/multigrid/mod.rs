@@ -20,9 +20,10 @@
 //!   cycles on the linearised equations (`linear`, with the banded relaxation of
 //!   `smoother` and the exact bordered solve on the coarsest grid), to a relative residual
 //!   [`MultigridOptions::linear_tolerance`] (near convergence no tighter than it takes to
-//!   bring the residual to a tenth of the tolerance, `forcing_term`). Before the linearisation the pressure tails far
-//!   from the contact (below 10⁻⁴ of the largest pressure) where a dry node asks for pressure
-//!   are solved as one-dimensional obstacle problems (`tail`), and each free boundary is
+//!   bring the residual to a tenth of the tolerance, `forcing_term`). Before the
+//!   linearisation the pressure tails far from the contact (below 10⁻⁴ of the largest
+//!   pressure) where a dry node asks for pressure are solved as one-dimensional obstacle
+//!   problems (`tail`), and each free boundary is
 //!   walked into the cavitated zone as far as the equations ask for pressure (kept if it does
 //!   not raise the merit): the held set alone moves a boundary one node per step, near an
 //!   entrainment reversal the outlet moves tens of nodes per time step, and the edge of a
@@ -382,8 +383,8 @@ fn coarsest_linear_level(levels: &[Level]) -> usize {
 /// tenth of the nonlinear `tolerance`, and at most ½. Near convergence the residual is then not
 /// driven far below what the stopping test asks (Kelley, *Iterative Methods for Linear and
 /// Nonlinear Equations*, SIAM 1995, §6.3: the forcing term's safeguard
-/// `η ≥ 0.5 τ/‖F‖`, here with a tenth for a margin); a residual near round-off, which the
-/// cycles reduce slowly, costs one cycle instead of several.
+/// `η ≥ 0.5 τ/‖F‖`, here with a tenth for a margin): a residual near round-off, which the
+/// cycles reduce slowly, is not driven down to `linear_tolerance` of itself.
 fn forcing_term(linear_tolerance: f64, tolerance: f64, merit: f64) -> f64 {
     if merit.is_finite() && merit > 0.0 {
         (0.1 * tolerance / merit).clamp(linear_tolerance, 0.5_f64.max(linear_tolerance))
