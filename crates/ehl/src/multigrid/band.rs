@@ -10,6 +10,9 @@
 //! allocated after construction. The half-bandwidth is a compile-time constant, so that the
 //! loops of a solve have fixed lengths.
 
+/// The register window of a solve: at least `2W` entries.
+const WINDOW: usize = 8;
+
 /// A banded matrix of half-bandwidth `W` and, once factored, its LU factors.
 pub(crate) struct BandLu<const W: usize> {
     m: usize,
@@ -119,36 +122,47 @@ impl<const W: usize> BandLu<W> {
         x[..m].copy_from_slice(&b[..m]);
         x[m..].fill(0.0);
         // Row exchanges and multipliers (the multipliers past the last row are zero, and so
-        // is the padding they touch).
+        // is the padding they touch). The rows `i … i + W` that step `i` touches are kept in
+        // `win` (registers), so that the chain from one step to the next is one product and
+        // no store-to-load round trip.
+        const { assert!(2 * W <= WINDOW) };
+        let mut win = [0.0; WINDOW];
+        win[..W].copy_from_slice(&x[..W]);
         for (i, (&piv, mult)) in self.piv[..m]
             .iter()
             .zip(self.mult.chunks_exact(W))
             .enumerate()
         {
+            win[W] = x[i + W];
             if piv != i {
-                x.swap(i, piv);
+                win.swap(0, piv - i);
             }
-            let xi = x[i];
-            let tail = &mut x[i + 1..i + 1 + W];
+            let xi = win[0];
+            x[i] = xi;
             for k in 0..W {
-                tail[k] -= mult[k] * xi;
+                win[k] = win[k + 1] - mult[k] * xi;
             }
         }
         // Back-substitution with U (row i: columns i … i + 2W; the entries past the last
-        // column are zero and meet the zero padding).
+        // column are zero and meet the zero padding), the last 2W values solved in `win`
+        // (`win[k]` is `x[i + 1 + k]`).
+        let mut win = [0.0; WINDOW];
         for i in (0..m).rev() {
             let row = &self.a[i * wd + W..i * wd + 3 * W + 1];
-            let win = &x[i..i + 2 * W + 1];
             // The terms of the nodes solved earlier first, the one just solved last: the
             // chain from one row to the next is one product (the solve is latency-bound).
-            let mut s = win[0];
+            let mut s = x[i];
             for k in (2..=2 * W).rev() {
-                s -= row[k] * win[k];
+                s -= row[k] * win[k - 1];
             }
-            s -= row[1] * win[1];
-            x[i] = s * self.inv_diag[i];
+            s -= row[1] * win[0];
+            let xi = s * self.inv_diag[i];
+            b[i] = xi;
+            for k in (1..2 * W).rev() {
+                win[k] = win[k - 1];
+            }
+            win[0] = xi;
         }
-        b[..m].copy_from_slice(&x[..m]);
     }
 }
 
