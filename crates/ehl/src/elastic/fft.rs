@@ -11,8 +11,10 @@
 //! (`N = 2^k·32 + 1` gives `2N − 3 = 2^(k+6) − 1`).
 //!
 //! The kernel spectrum depends only on N (the Δ dependence is the scalar factor and the
-//! constant term), so it is computed once per grid size; all buffers are allocated at
-//! construction and [`FftDeflection::apply`] allocates nothing.
+//! constant term), so it is computed once per grid size: the plans and the spectrum of a size
+//! are kept for the process (for up to [`SHARED_SIZES`] sizes) and shared by every operator of
+//! that size, so that building the grids of a solve costs no FFT. Each operator's buffers are
+//! allocated at construction and [`FftDeflection::apply`] allocates nothing.
 //!
 //! Accuracy: agrees with [`super::direct`] to ~1e-13 relative (tested); the M chosen is the
 //! smallest 2^a·3^b ≥ 2N − 1 so the FFT stays on fast radices.
@@ -20,17 +22,75 @@
 use super::{Deflection, kernel_hat};
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use std::sync::Arc;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 
-/// FFT-based deflection operator for a fixed number of nodes.
-pub struct FftDeflection {
-    n: usize,
+/// The most grid sizes whose plans and kernel spectra are kept for the process (a size beyond
+/// them is planned for its operator alone).
+pub const SHARED_SIZES: usize = 64;
+
+/// What every operator of one grid size shares: the plans, the kernel and its spectrum.
+struct Plan {
     m: usize,
     /// `k̂_m`, `m = 0 … N−1`, for the end-node contributions.
     kernel: Vec<f64>,
     forward: Arc<dyn RealToComplex<f64>>,
     inverse: Arc<dyn ComplexToReal<f64>>,
     kernel_spectrum: Vec<Complex<f64>>,
+}
+
+impl Plan {
+    fn new(n: usize) -> Self {
+        let m = smooth_size((2 * n).saturating_sub(3).max(1)).max(2);
+        let mut planner = RealFftPlanner::<f64>::new();
+        let forward = planner.plan_fft_forward(m);
+        let inverse = planner.plan_fft_inverse(m);
+        let mut buf = forward.make_input_vec();
+        // Interior sources j = 1 … N−2 reach offsets |i − j| ≤ N − 2.
+        for k in 0..n.saturating_sub(1).max(1) {
+            buf[k] = kernel_hat(k as i64);
+            if k > 0 {
+                buf[m - k] = kernel_hat(-(k as i64));
+            }
+        }
+        let kernel = (0..n).map(|k| kernel_hat(k as i64)).collect();
+        let mut kernel_spectrum = forward.make_output_vec();
+        let mut scratch = forward.make_scratch_vec();
+        forward
+            .process_with_scratch(&mut buf, &mut kernel_spectrum, &mut scratch)
+            .expect("buffer sizes from the plan");
+        Self {
+            m,
+            kernel,
+            forward,
+            inverse,
+            kernel_spectrum,
+        }
+    }
+
+    /// The shared plan of size `n` (made on first use).
+    fn shared(n: usize) -> Arc<Self> {
+        static PLANS: OnceLock<Mutex<HashMap<usize, Arc<Plan>>>> = OnceLock::new();
+        let plans = PLANS.get_or_init(Default::default);
+        if let Some(p) = plans.lock().unwrap_or_else(PoisonError::into_inner).get(&n) {
+            return Arc::clone(p);
+        }
+        // Made outside the lock: another thread may make the same size meanwhile, and the
+        // first one stored is kept.
+        let made = Arc::new(Self::new(n));
+        let mut map = plans.lock().unwrap_or_else(PoisonError::into_inner);
+        if map.len() < SHARED_SIZES || map.contains_key(&n) {
+            Arc::clone(map.entry(n).or_insert(made))
+        } else {
+            made
+        }
+    }
+}
+
+/// FFT-based deflection operator for a fixed number of nodes.
+pub struct FftDeflection {
+    n: usize,
+    plan: Arc<Plan>,
     buf: Vec<f64>,
     spec: Vec<Complex<f64>>,
     scratch_fwd: Vec<Complex<f64>>,
@@ -41,7 +101,7 @@ impl std::fmt::Debug for FftDeflection {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("FftDeflection")
             .field("n", &self.n)
-            .field("m", &self.m)
+            .field("m", &self.plan.m)
             .finish()
     }
 }
@@ -68,36 +128,18 @@ fn smooth_size(n: usize) -> usize {
 }
 
 impl FftDeflection {
-    /// Builds the operator (plans, kernel spectrum, buffers) for grids of `n ≥ 1` nodes.
+    /// Builds the operator (buffers; the plans and the kernel spectrum shared) for grids of
+    /// `n ≥ 1` nodes.
     pub fn new(n: usize) -> Self {
         assert!(n >= 1);
-        let m = smooth_size((2 * n).saturating_sub(3).max(1)).max(2);
-        let mut planner = RealFftPlanner::<f64>::new();
-        let forward = planner.plan_fft_forward(m);
-        let inverse = planner.plan_fft_inverse(m);
-        let mut buf = forward.make_input_vec();
-        // Interior sources j = 1 … N−2 reach offsets |i − j| ≤ N − 2.
-        for k in 0..n.saturating_sub(1).max(1) {
-            buf[k] = kernel_hat(k as i64);
-            if k > 0 {
-                buf[m - k] = kernel_hat(-(k as i64));
-            }
-        }
-        let kernel = (0..n).map(|k| kernel_hat(k as i64)).collect();
-        let mut kernel_spectrum = forward.make_output_vec();
-        let mut scratch_fwd = forward.make_scratch_vec();
-        forward
-            .process_with_scratch(&mut buf, &mut kernel_spectrum, &mut scratch_fwd)
-            .expect("buffer sizes from the plan");
-        let spec = forward.make_output_vec();
-        let scratch_inv = inverse.make_scratch_vec();
+        let plan = Plan::shared(n);
+        let buf = plan.forward.make_input_vec();
+        let spec = plan.forward.make_output_vec();
+        let scratch_fwd = plan.forward.make_scratch_vec();
+        let scratch_inv = plan.inverse.make_scratch_vec();
         Self {
             n,
-            m,
-            kernel,
-            forward,
-            inverse,
-            kernel_spectrum,
+            plan,
             buf,
             spec,
             scratch_fwd,
@@ -122,23 +164,24 @@ impl Deflection for FftDeflection {
             self.buf[n - 1] = 0.0;
         }
         self.buf[n..].fill(0.0);
-        self.forward
+        let plan = &*self.plan;
+        plan.forward
             .process_with_scratch(&mut self.buf, &mut self.spec, &mut self.scratch_fwd)
             .expect("buffer sizes from the plan");
-        for (s, k) in self.spec.iter_mut().zip(&self.kernel_spectrum) {
+        for (s, k) in self.spec.iter_mut().zip(&plan.kernel_spectrum) {
             *s *= *k;
         }
         // The DC and Nyquist bins of a real signal's spectrum have zero imaginary part.
         self.spec[0].im = 0.0;
-        if self.m.is_multiple_of(2) {
+        if plan.m.is_multiple_of(2) {
             let last = self.spec.len() - 1;
             self.spec[last].im = 0.0;
         }
-        self.inverse
+        plan.inverse
             .process_with_scratch(&mut self.spec, &mut self.buf, &mut self.scratch_inv)
             .expect("buffer sizes from the plan");
         let sum: f64 = p.iter().sum();
-        let scale = dx / (std::f64::consts::PI * self.m as f64);
+        let scale = dx / (std::f64::consts::PI * plan.m as f64);
         let constant = dx * (dx.ln() - 1.0) * sum / std::f64::consts::PI;
         let ends = dx / std::f64::consts::PI;
         let (p0, pn) = (p[0], if n > 1 { p[n - 1] } else { 0.0 });
@@ -146,10 +189,10 @@ impl Deflection for FftDeflection {
             let mut v = c * scale + constant;
             // The end nodes directly (k̂ is even: k̂_{−m} = k̂_m).
             if p0 != 0.0 {
-                v += ends * self.kernel[i] * p0;
+                v += ends * plan.kernel[i] * p0;
             }
             if pn != 0.0 && n > 1 {
-                v += ends * self.kernel[n - 1 - i] * pn;
+                v += ends * plan.kernel[n - 1 - i] * pn;
             }
             *o = v;
         }
@@ -217,6 +260,27 @@ mod tests {
             assert!(max_rel_diff(&a, &b) < 1e-12, "n = {n}");
             assert_eq!(a, a2);
         }
+    }
+
+    /// Operators of one size share their plans and kernel spectrum and give the same
+    /// products, bit for bit, as an operator planned alone.
+    #[test]
+    fn operators_of_one_size_share_their_plan() {
+        let n = 97;
+        let (mut a, mut b) = (FftDeflection::new(n), FftDeflection::new(n));
+        assert!(Arc::ptr_eq(&a.plan, &b.plan));
+        let mut alone = FftDeflection {
+            plan: Arc::new(Plan::new(n)),
+            ..FftDeflection::new(n)
+        };
+        let mut seed = 7;
+        let p: Vec<f64> = (0..n).map(|_| lcg(&mut seed)).collect();
+        let (mut da, mut db, mut dc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        a.apply(&p, 0.05, &mut da);
+        b.apply(&p, 0.05, &mut db);
+        alone.apply(&p, 0.05, &mut dc);
+        assert_eq!(da, db);
+        assert_eq!(da, dc);
     }
 
     #[test]
