@@ -11,7 +11,8 @@
 //! (the largest M solved on each grid: the cells above it are skipped, e.g. M ≤ 200 at 65537
 //! nodes), `tol=`, `ftol=` (the tolerances), `pre=`, `post=` (the relaxation sweeps before
 //! and after the coarse-grid correction), `wd=` (the watchdog's largest number of Newton
-//! steps, 0 for none) and `steps=1` (after each grid's table, the Newton
+//! steps, 0 for none), `reuse=` (the merit below which a Newton step keeps the previous
+//! step's preconditioner, 0 for never) and `steps=1` (after each grid's table, the Newton
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
 //! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
 //! watchdog took K Newton steps after it and kept / dropped them). Per cell it prints the Newton steps on the
@@ -73,6 +74,7 @@ fn main() {
                 "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
                 "pre" => opts.multigrid.pre_sweeps = v.parse().expect("count"),
                 "post" => opts.multigrid.post_sweeps = v.parse().expect("count"),
+                "reuse" => opts.multigrid.preconditioner_reuse = v.parse().expect("number"),
                 _ => panic!("unknown option {k}"),
             }
         } else if i == 0 {

@@ -98,6 +98,12 @@ pub struct MultigridOptions {
     pub linear_tolerance: f64,
     /// Largest number of FGMRES iterations (multigrid cycles) per Newton step.
     pub krylov_iterations: usize,
+    /// The merit below which a Newton step keeps the previous step's preconditioner (the
+    /// coarse grids' operators, the smoothers and the coarsest grid's factors) while the held
+    /// set stands, and linearises only the grid of the step itself; 0 prepares every step
+    /// anew. A kept preconditioner whose linear solve does not reach the tolerance is made
+    /// anew and the solve repeated.
+    pub preconditioner_reuse: f64,
     /// Nonlinear relaxation sweeps (relinearised at every sweep) before each Newton step.
     pub nonlinear_sweeps: usize,
     /// Largest number of Newton steps of the watchdog after a step whose line search cut it
@@ -131,6 +137,7 @@ impl Default for MultigridOptions {
             film_tolerance: 1e-6,
             linear_tolerance: 0.05,
             krylov_iterations: 24,
+            preconditioner_reuse: 1e-3,
             nonlinear_sweeps: 1,
             watchdog_steps: 5,
             settle_tails: false,
@@ -213,6 +220,9 @@ pub struct NewtonStep {
     /// Whether the watchdog's state was kept (the step's other fields are those of the step
     /// itself).
     pub watchdog_kept: bool,
+    /// Whether the step's linear solve used the previous step's preconditioner
+    /// ([`MultigridOptions::preconditioner_reuse`]).
+    pub preconditioner_kept: bool,
 }
 
 /// What the solver did.
@@ -341,6 +351,9 @@ pub(crate) struct Hierarchy {
     trial_measure: Option<(f64, f64)>,
     /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
     coarsest: usize,
+    /// The grid whose Newton steps the coarse operators, smoothers and dense factors were
+    /// last prepared for, within the current [`Self::newton_mg`] (`None`: none).
+    precond: Option<usize>,
 }
 
 impl std::fmt::Debug for Hierarchy {
@@ -459,6 +472,7 @@ impl Hierarchy {
             last_step: (0.0, false),
             trial_measure: None,
             coarsest,
+            precond: None,
         })
     }
 
@@ -801,6 +815,7 @@ impl Hierarchy {
     ) -> Outcome {
         let cp = opts.cycle_params();
         let mut out = Outcome::default();
+        self.precond = None;
         self.levels[k].update(c, fluid);
         let mut films = film_triple(&self.levels[k]);
         let mut prev_change: Option<f64> = None;
@@ -820,7 +835,8 @@ impl Hierarchy {
                 linear_tolerance: forcing_term(opts.linear_tolerance, stop.tolerance, merit0),
                 ..*opts
             };
-            let rep = self.newton_direction(k, c, fluid, &cp, &step_opts);
+            let (rep, preconditioner_kept) =
+                self.newton_direction(k, c, fluid, &cp, &step_opts, merit0);
             out.cycles += rep.iterations;
             out.iterations = it + 1;
             let h0_before = self.levels[k].h0;
@@ -888,6 +904,7 @@ impl Hierarchy {
                 h0_change: lv.h0 - h0_before,
                 watchdog_steps,
                 watchdog_kept,
+                preconditioner_kept,
             });
             if !accepted || !r.is_finite() || !lv.h0.is_finite() {
                 break;
@@ -929,8 +946,9 @@ impl Hierarchy {
         out
     }
 
-    /// The Newton correction `self.z` of grid `k` at its current state (held set,
-    /// linearisation, row weights and the multigrid-preconditioned linear solve).
+    /// The Newton correction `self.z` of grid `k` at its current state of merit `merit` (held
+    /// set, linearisation, row weights and the multigrid-preconditioned linear solve), and
+    /// whether the solve kept the previous step's preconditioner.
     fn newton_direction(
         &mut self,
         k: usize,
@@ -938,8 +956,8 @@ impl Hierarchy {
         fluid: &dyn Fluid,
         cp: &CycleParams,
         opts: &MultigridOptions,
-    ) -> linear::LinearReport {
-        let n = self.levels[k].n;
+        merit: f64,
+    ) -> (linear::LinearReport, bool) {
         self.set_held(k, c);
         // The linear solves run over grids `c0 ..= k`. Below a finer grid, the coarsest
         // grid's dense factors are kept from step to step, shared by the coarser grids of the
@@ -948,14 +966,53 @@ impl Hierarchy {
         // of a preconditioner, which FGMRES does not need exact, and at 129 nodes their
         // factorisation is the costliest part of a step.
         let c0 = self.coarsest.min(k);
-        let kept = linear::prepare(
-            &mut self.levels[c0..],
-            &mut self.lins[c0..],
-            k - c0,
-            c,
-            fluid,
-            cp,
-        );
+        // Near the solution the whole preconditioner (the coarse operators, the smoothers and
+        // the dense factors) is kept from the previous step on this grid, while the held set
+        // stands: only the operator itself, the Jacobian of grid `k`, is linearised anew.
+        let reuse = merit < opts.preconditioner_reuse
+            && self.precond == Some(k)
+            && self.lins[k].lin.held == self.lins[k].smoother.held();
+        let dense_kept = if reuse {
+            self.lins[k].lin.compute(&self.levels[k], c);
+            false
+        } else {
+            self.prepare_preconditioner(k, c0, c, fluid, cp)
+        };
+        self.assemble_newton_rhs(k, c);
+        let mut rep = self.linear_solve(k, c0, c, cp, opts);
+        let failed = rep.reduction.is_nan() || rep.reduction > opts.linear_tolerance;
+        if reuse && failed {
+            // A kept preconditioner that no longer serves: all of it anew (which may hold rows
+            // with no coefficient), and the solve again.
+            self.lins[c0].dense_key = None;
+            self.prepare_preconditioner(k, c0, c, fluid, cp);
+            self.assemble_newton_rhs(k, c);
+            let again = self.linear_solve(k, c0, c, cp, opts);
+            rep = linear::LinearReport {
+                iterations: rep.iterations + again.iterations,
+                reduction: again.reduction,
+            };
+        } else if reuse && rep.iterations > linear::STALE_ITERATIONS {
+            self.precond = None;
+        } else if dense_kept && failed {
+            // Kept factors that no longer precondition: anew, and the solve again.
+            let finest = k + 1 == self.levels.len();
+            linear::factor_coarsest(&self.levels[c0], &mut self.lins[c0], c, finest);
+            let again = self.linear_solve(k, c0, c, cp, opts);
+            rep = linear::LinearReport {
+                iterations: rep.iterations + again.iterations,
+                reduction: again.reduction,
+            };
+        } else if dense_kept && rep.iterations > linear::STALE_ITERATIONS {
+            self.lins[c0].dense_key = None;
+        }
+        (rep, reuse && !failed)
+    }
+
+    /// The right-hand side of the Newton system of grid `k` (the residuals, zero on held rows,
+    /// and the load error) and the row weights of its norm.
+    fn assemble_newton_rhs(&mut self, k: usize, c: &Coefficients) {
+        let n = self.levels[k].n;
         let lv = &self.levels[k];
         let held = &self.lins[k].lin.held;
         let active = held.iter().filter(|h| !**h).count().max(1) as f64;
@@ -974,21 +1031,27 @@ impl Hierarchy {
         self.rhs[n] = lv.load_target - lv.load();
         let wl = 1.0 / lv.load_target.abs().max(1e-300);
         self.load_weight = wl;
-        let mut rep = self.linear_solve(k, c0, c, cp, opts);
-        let failed = rep.reduction.is_nan() || rep.reduction > opts.linear_tolerance;
-        if kept && failed {
-            // Kept factors that no longer precondition: anew, and the solve again.
-            let finest = k + 1 == self.levels.len();
-            linear::factor_coarsest(&self.levels[c0], &mut self.lins[c0], c, finest);
-            let again = self.linear_solve(k, c0, c, cp, opts);
-            rep = linear::LinearReport {
-                iterations: rep.iterations + again.iterations,
-                reduction: again.reduction,
-            };
-        } else if kept && rep.iterations > linear::STALE_ITERATIONS {
-            self.lins[c0].dense_key = None;
-        }
-        rep
+    }
+
+    /// Prepares the linear operators of grids `c0 ..= k` for a Newton step on grid `k`
+    /// ([`linear::prepare`]); returns whether the coarsest grid's factors were kept.
+    fn prepare_preconditioner(
+        &mut self,
+        k: usize,
+        c0: usize,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+        cp: &CycleParams,
+    ) -> bool {
+        self.precond = Some(k);
+        linear::prepare(
+            &mut self.levels[c0..],
+            &mut self.lins[c0..],
+            k - c0,
+            c,
+            fluid,
+            cp,
+        )
     }
 
     /// The multigrid-preconditioned solve of the Newton system of grid `k` (`self.rhs` into
@@ -1066,7 +1129,7 @@ impl Hierarchy {
             && lv.merit(c).is_finite()
         {
             for _ in 0..steps {
-                let rep = self.newton_direction(k, c, fluid, cp, opts);
+                let (rep, _) = self.newton_direction(k, c, fluid, cp, opts, f64::INFINITY);
                 w.cycles += rep.iterations;
                 w.steps += 1;
                 let phi0 = self.direction_merit(k);
@@ -1494,6 +1557,62 @@ mod tests {
         assert!(info.iterations >= 2 && info.steps.len() == info.iterations);
         for (a, b) in again.iter().zip(&films).skip(1) {
             assert!((a / b - 1.0).abs() < 1e-5, "{again:?} vs {films:?}");
+        }
+    }
+
+    /// Near the solution a Newton step keeps the previous step's preconditioner and
+    /// linearises only its own grid: on the textbook contact (M = 20, L = 10, 1025 nodes) the
+    /// finest grid's later steps keep it, only from a merit below
+    /// [`MultigridOptions::preconditioner_reuse`] and never on the first step of a grid, and
+    /// the solve reaches the films of a solve that prepares every step anew (within 1e-5 of
+    /// themselves; both stop at a film error of 1e-6 of the minimum film) in at most one more
+    /// Newton step and two more cycles (measured: 4 steps both, 7 cycles against 6).
+    #[test]
+    fn near_the_solution_a_step_keeps_the_preconditioner() {
+        let solve = |reuse: f64| {
+            let opts = MultigridOptions {
+                preconditioner_reuse: reuse,
+                ..MultigridOptions::default()
+            };
+            let (mut h, c, fluid, guess) = problem(20.0, 10.0, 1025);
+            let start = FmgStart::Hertzian {
+                central_film: guess,
+            };
+            let info = h
+                .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
+                .unwrap();
+            (info, film_triple(h.finest()))
+        };
+        let (fresh, fresh_films) = solve(0.0);
+        let (kept, kept_films) = solve(MultigridOptions::default().preconditioner_reuse);
+        eprintln!(
+            "anew: {} steps, {} cycles; kept: {} steps, {} cycles, kept at {:?}",
+            fresh.iterations,
+            fresh.cycles,
+            kept.iterations,
+            kept.cycles,
+            kept.steps
+                .iter()
+                .map(|s| s.preconditioner_kept)
+                .collect::<Vec<_>>()
+        );
+        assert!(fresh.converged && kept.converged);
+        assert!(fresh.steps.iter().all(|s| !s.preconditioner_kept));
+        assert!(!kept.steps[0].preconditioner_kept);
+        assert!(kept.steps.iter().any(|s| s.preconditioner_kept));
+        for w in kept.steps.windows(2) {
+            if w[1].preconditioner_kept {
+                let merit = w[0].residual.max(w[0].load_error.abs());
+                assert!(merit < MultigridOptions::default().preconditioner_reuse);
+            }
+        }
+        assert!(kept.iterations <= fresh.iterations + 1);
+        assert!(kept.cycles <= fresh.cycles + 2);
+        for (a, b) in kept_films.iter().zip(&fresh_films) {
+            assert!(
+                (a / b - 1.0).abs() < 1e-5,
+                "{kept_films:?} vs {fresh_films:?}"
+            );
         }
     }
 
