@@ -34,7 +34,7 @@ pub enum EhlError {
     /// Barus): at high Moes L on a fine grid the outlet pressure spike, a one-node feature
     /// whose height grows with the grid, reaches pressures no floating-point viscosity holds,
     /// and the flow coefficient and its derivatives there are zero, so that the linearisation
-    /// is no model of the equation. On the Moes map's cells that stop so (M = 20 and 200 at
+    /// is no model of the equation. On the Moes map's cells that stop so (M = 50 and 100 at
     /// L = 30 on 65537 nodes) the films are converged on coarser grids (`docs/steady.md`).
     #[error(
         "solver did not converge after {cycles} Newton steps: the viscosity overflows double precision where P >= {overflow_pressure:.3} p_H ({nodes} of the pressurised nodes; largest pressure P = {p_max:.3} p_H; an outlet pressure spike grows with the grid: solve on fewer nodes): residual {residual:.3e}, load error {load_error:.3e}"

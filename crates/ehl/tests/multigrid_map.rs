@@ -173,7 +173,7 @@ fn coarse_map_converges_wherever_the_grid_resolves() {
 
 /// The hard corner at N = 4097: M = 100, 200, 1000 × L = 15, 25, 30, where the outlet
 /// pressure spike is resolved by a node and the line search alone creeps by steps of ¹⁄₁₆ … ¼
-/// (six of these nine cells stop after 40 Newton steps without the watchdog: `cargo run
+/// (four of these nine cells stop after 40 Newton steps without the watchdog: `cargo run
 /// --release -p ehl --example multigrid_map -- 4097 wd=0`). Every cell converges and passes
 /// the checks of the map (the solution, and Moes' band where the grid resolves the film).
 #[test]

@@ -20,7 +20,11 @@
 //!   cycles on the linearised equations (`linear`, with the banded relaxation of
 //!   `smoother` and the exact bordered solve on the coarsest grid), to a relative residual
 //!   [`MultigridOptions::linear_tolerance`] (near convergence no tighter than it takes to
-//!   bring the residual to a tenth of the tolerance, `forcing_term`). Before the
+//!   bring the residual to a tenth of the tolerance, `forcing_term`). Near the solution
+//!   (merit below [`MultigridOptions::preconditioner_reuse`]) and while the held set stands,
+//!   a step keeps the previous step's preconditioner — the coarse grids' operators, the
+//!   smoothers and the coarsest grid's factors — and linearises only its own grid: FGMRES
+//!   needs the operator exact, not the preconditioner. Before the
 //!   linearisation the pressure tails far from the contact (below 10⁻⁴ of the largest
 //!   pressure) where a dry node asks for pressure are solved as one-dimensional obstacle
 //!   problems (`tail`), and each free boundary is
