@@ -1521,6 +1521,30 @@ mod tests {
         (h, c, lub.rheology(), guess)
     }
 
+    /// The steady problem of Moes (M, L) on `nodes` nodes solved from scratch (FMG from the
+    /// Hertzian start, unit load): the hierarchy at the solution, its coefficients and fluid,
+    /// and what the solver did.
+    fn solve_from_scratch(
+        m: f64,
+        l: f64,
+        nodes: usize,
+        opts: &MultigridOptions,
+    ) -> (
+        Hierarchy,
+        Coefficients,
+        crate::lubricant::Rheology,
+        SolveInfo,
+    ) {
+        let (mut h, c, fluid, guess) = problem(m, l, nodes);
+        let start = FmgStart::Hertzian {
+            central_film: guess,
+        };
+        let info = h
+            .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, opts)
+            .unwrap();
+        (h, c, fluid, info)
+    }
+
     /// A warm start that the finest grid alone does not converge from within its allowance
     /// gets the full-multigrid pass from the start and reaches the discrete solution of a
     /// solve from scratch (central and minimum film within 1e-5 of themselves; both solves
@@ -1530,13 +1554,7 @@ mod tests {
     #[test]
     fn a_warm_start_escalates_to_the_full_multigrid_pass() {
         let opts = MultigridOptions::default();
-        let (mut h, c, fluid, guess) = problem(20.0, 10.0, 513);
-        let start = FmgStart::Hertzian {
-            central_film: guess,
-        };
-        let reference = h
-            .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
-            .unwrap();
+        let (mut h, c, fluid, reference) = solve_from_scratch(20.0, 10.0, 513, &opts);
         let films = film_triple(h.finest());
         let p_solution = h.p().to_vec();
         let h0 = h.h0();
@@ -1578,13 +1596,7 @@ mod tests {
                 preconditioner_reuse: reuse,
                 ..MultigridOptions::default()
             };
-            let (mut h, c, fluid, guess) = problem(20.0, 10.0, 1025);
-            let start = FmgStart::Hertzian {
-                central_film: guess,
-            };
-            let info = h
-                .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
-                .unwrap();
+            let (h, _, _, info) = solve_from_scratch(20.0, 10.0, 1025, &opts);
             (info, film_triple(h.finest()))
         };
         let (fresh, fresh_films) = solve(0.0);
@@ -1690,14 +1702,7 @@ mod tests {
     /// multigrid cycles on the finest grid with it, 12 without).
     #[test]
     fn near_the_tolerance_the_linear_solves_stop_early() {
-        let opts = MultigridOptions::default();
-        let (mut h, c, fluid, guess) = problem(1.0, 15.0, 16385);
-        let start = FmgStart::Hertzian {
-            central_film: guess,
-        };
-        let info = h
-            .solve_fmg(&c, &fluid, std::f64::consts::FRAC_PI_2, start, &opts)
-            .unwrap();
+        let (_, _, _, info) = solve_from_scratch(1.0, 15.0, 16385, &MultigridOptions::default());
         eprintln!("{} Newton steps, {} cycles", info.iterations, info.cycles);
         assert!(info.converged);
         assert!(info.cycles <= 8, "{info:?}");
