@@ -1,6 +1,6 @@
 //! The Newton–multigrid solver (`Solver::Multigrid`, default options, no other solver behind
 //! it) over the Moes map M ∈ [0.1, 1000] × L ∈ [0, 30], the grid order of the films on hard
-//! cells, and the solver's own behaviour (Newton steps, multigrid cycles, work, residual
+//! cells and across the middle of the map, and the solver's own behaviour (Newton steps, multigrid cycles, work, residual
 //! reduction) on the textbook case.
 //!
 //! Lubricant: the paper's oil and steel (η₀ = 0.0411 Pa·s, α = 2.42e-8 1/Pa, Barus,
@@ -255,6 +255,42 @@ fn films_converge_at_second_order_on_hard_cells() {
             assert!(p > 1.3, "M = {m}, L = {l}: order of h_min {p}");
         }
     }
+}
+
+/// The middle of the map, M = 5 … 100 × L = 0 … 30 (35 cells), on 513 / 1025 / 2049 nodes:
+/// in every cell the central film changes monotonically at an observed order within
+/// [1.8, 2.3] of the second-order discretisation; where the viscosity is piezoviscous
+/// (L ≥ 5) the minimum film changes monotonically too, its differences shrinking at least as
+/// fast as order 1.2. Measured (`cargo run --release -p ehl --example film_order_map --
+/// 513,1025,2049 ms=5,10,20,50,100`): central-film orders 1.98 … 2.16; minimum-film orders
+/// 1.34 … 2.24 at L ≥ 5 (at L = 0 the minimum film is not monotone at M = 50 and 100).
+/// Lighter loads converge less regularly (`docs/steady.md`, "Grid convergence of the films
+/// over the map").
+#[test]
+fn films_converge_at_second_order_across_the_middle_of_the_map() {
+    let mut worst = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
+    for m in [5.0, 10.0, 20.0, 50.0, 100.0] {
+        for l in MAP_L {
+            let (hc, hm) = grid_study(m, l, &[513, 1025, 2049]);
+            assert!(monotone(&hc), "M = {m}, L = {l}: h_c {hc:?}");
+            let p = orders(&hc)[0];
+            assert!(
+                (1.8..=2.3).contains(&p),
+                "M = {m}, L = {l}: order of h_c {p}"
+            );
+            worst = (worst.0.min(p), worst.1.max(p), worst.2);
+            if l > 0.0 {
+                assert!(monotone(&hm), "M = {m}, L = {l}: h_min {hm:?}");
+                let q = orders(&hm)[0];
+                assert!(q > 1.2, "M = {m}, L = {l}: order of h_min {q}");
+                worst.2 = worst.2.min(q);
+            }
+        }
+    }
+    eprintln!(
+        "h_c orders {:.2} … {:.2}; least h_min order (L ≥ 5) {:.2}",
+        worst.0, worst.1, worst.2
+    );
 }
 
 /// The solver's behaviour on the textbook case M = 20, L = 10 at N = 1025 (6 grids, FMG
