@@ -15,7 +15,10 @@
 //! step's preconditioner, 0 for never) and `steps=1` (after each grid's table, the Newton
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
 //! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
-//! watchdog took K Newton steps after it and kept / dropped them). Per cell it prints the Newton steps on the
+//! watchdog took K Newton steps after it and kept / dropped them) and `films=1` (after each
+//! grid's table, the central and minimum film of every converged cell in Moes units, its
+//! largest pressure in GPa with `αp` there, and how many nodes hold a viscosity that
+//! overflows double precision). Per cell it prints the Newton steps on the
 //! finest grid, or the error kind (`nc` not converged, `ov` not converged where the viscosity
 //! overflows double precision, `un` unresolved, `fc` film collapsed,
 //! `dv` diverged); per grid a summary: cells converged, Newton steps and multigrid cycles on
@@ -57,6 +60,7 @@ fn main() {
     let mut ls = vec![0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
     let mut max_m = f64::INFINITY;
     let mut show_steps = false;
+    let mut show_films = false;
     let mut opts = SteadyOptions::default();
     for (i, a) in args.iter().enumerate() {
         if let Some((k, v)) = a.split_once('=') {
@@ -67,6 +71,7 @@ fn main() {
                 "ls" => ls = list(),
                 "maxm" => max_m = v.parse().expect("number"),
                 "steps" => show_steps = v != "0",
+                "films" => show_films = v != "0",
                 "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
                 "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
                 "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
@@ -100,6 +105,7 @@ fn main() {
         println!();
         let mut stats = Vec::new();
         let mut step_lines = Vec::new();
+        let mut film_lines = Vec::new();
         let (mut ok, mut tried) = (0, 0);
         for &l in &ls {
             print!("{l:>6}");
@@ -151,6 +157,17 @@ fn main() {
                                 .collect();
                             step_lines.push(format!("M = {m}, L = {l}: {}", trace.join(" ")));
                         }
+                        if show_films {
+                            let p_max = s.p.iter().copied().fold(0.0, f64::max);
+                            let overflow = s.eta_bar.iter().filter(|e| !e.is_finite()).count();
+                            film_lines.push(format!(
+                                "M = {m}, L = {l}: h_c {:.6}, h_min {:.6}, p_max {:.3} GPa (αp {:.1}), {overflow} node(s) of overflowing viscosity",
+                                s.scales.moes_film(s.summary.h_central),
+                                s.scales.moes_film(s.summary.h_min),
+                                p_max * 1e-9,
+                                p_max * if l == 0.0 { 0.0 } else { Lubricant::PAPER_ALPHA },
+                            ));
+                        }
                         stats.push(Cell {
                             steps: (s.info.iterations + s.info.watchdog_steps) as f64,
                             cycles: s.info.cycles as f64,
@@ -172,7 +189,7 @@ fn main() {
             }
             println!();
         }
-        for line in &step_lines {
+        for line in step_lines.iter().chain(&film_lines) {
             println!("  {line}");
         }
         let (it, itx) = median_max(&stats, |s| s.steps);
