@@ -10,9 +10,11 @@
 //! (comma lists of the map's M and L), `maxm=M` (the cells above it are skipped), `tol=`,
 //! `ftol=` (the residual and film tolerances, to show that the orders are the
 //! discretisation's and not the solver's) and `films=1` (after the tables, every cell's
-//! films on every grid, in Moes units). The observed order of a
-//! film `f` on grids `N/4, N/2, N` is `p = log₂((f_{N/2} − f_{N/4})/(f_N − f_{N/2}))` (Roache
-//! 1998, *Verification and Validation in Computational Science and Engineering*); the
+//! films on every grid, in Moes units).
+//!
+//! The observed order of a film `f` on grids `N/4, N/2, N` is
+//! `p = log₂|(f_{N/2} − f_{N/4})/(f_N − f_{N/2})|` (Roache 1998, *Verification and Validation
+//! in Computational Science and Engineering*), negative where the differences grow; the
 //! discretisation is second order. Per cell the tables print `p`, with `*` where the film
 //! does not change monotonically over all the grids, or the error kind of the first grid
 //! whose solve fails (`nc` not converged, `ov` viscosity overflow, `un` unresolved, `fc`
@@ -26,7 +28,7 @@
 use ehl::contact::paper_e_prime;
 use ehl::{EhlError, LineContact, Lubricant, SteadyOptions, Viscosity};
 
-/// `log₂((f₁ − f₀)/(f₂ − f₁))` of the last three values.
+/// `log₂|(f₁ − f₀)/(f₂ − f₁)|` of the last three values.
 fn order(f: &[f64]) -> f64 {
     let k = f.len();
     ((f[k - 2] - f[k - 3]) / (f[k - 1] - f[k - 2])).abs().log2()
