@@ -25,8 +25,9 @@
 //! The lubricant is that of `multigrid_map`: the paper's oil and steel, `R = 0.02 m`, Barus,
 //! incompressible; `L = 0` is isoviscous.
 
-use ehl::contact::paper_e_prime;
-use ehl::{EhlError, LineContact, Lubricant, SteadyOptions, Viscosity};
+mod common;
+
+use ehl::SteadyOptions;
 
 /// `log₂|(f₁ − f₀)/(f₂ − f₁)|` of the last three values.
 fn order(f: &[f64]) -> f64 {
@@ -39,17 +40,6 @@ fn monotone(f: &[f64]) -> bool {
     d.iter().all(|&x| x > 0.0) || d.iter().all(|&x| x < 0.0)
 }
 
-fn error_kind(e: &EhlError) -> &'static str {
-    match e {
-        EhlError::NotConverged { .. } => "nc",
-        EhlError::Unresolved { .. } => "un",
-        EhlError::ViscosityOverflow { .. } => "ov",
-        EhlError::FilmCollapsed { .. } => "fc",
-        EhlError::Diverged { .. } => "dv",
-        _ => "?",
-    }
-}
-
 /// What one cell gave: the films on every grid, or the first failure.
 enum Outcome {
     Films { hc: Vec<f64>, hm: Vec<f64> },
@@ -59,10 +49,8 @@ enum Outcome {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut grids = vec![4097usize, 8193, 16385];
-    let mut ms = vec![
-        0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0,
-    ];
-    let mut ls = vec![0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
+    let mut ms = common::MAP_M.to_vec();
+    let mut ls = common::MAP_L.to_vec();
     let mut max_m = f64::INFINITY;
     let mut show_films = false;
     let mut opts = SteadyOptions::default();
@@ -87,7 +75,6 @@ fn main() {
         }
     }
     assert!(grids.len() >= 3, "at least three grids");
-    let paper = Lubricant::paper();
     let mut rows: Vec<(f64, Vec<Option<Outcome>>)> = Vec::new();
     let mut film_lines = Vec::new();
     for &l in &ls {
@@ -97,21 +84,7 @@ fn main() {
                 row.push(None);
                 continue;
             }
-            let lub = if l == 0.0 {
-                Lubricant::new(paper.eta0, Viscosity::Constant, paper.density).expect("valid")
-            } else {
-                paper
-            };
-            let c = LineContact::from_moes(
-                m,
-                l,
-                0.02,
-                paper_e_prime(),
-                paper.eta0,
-                Lubricant::PAPER_ALPHA,
-                1.0,
-            )
-            .expect("valid Moes point");
+            let (c, lub) = common::moes_cell(m, l);
             let (mut hc, mut hm) = (Vec::new(), Vec::new());
             let mut failed = None;
             for &n in &grids {
@@ -122,7 +95,7 @@ fn main() {
                         hm.push(s.scales.moes_film(s.summary.h_min));
                     }
                     Err(e) => {
-                        failed = Some(error_kind(&e));
+                        failed = Some(common::error_kind(&e).unwrap_or("?"));
                         break;
                     }
                 }

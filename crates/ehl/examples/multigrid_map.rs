@@ -28,8 +28,9 @@
 //! The lubricant is the paper's oil and steel (`η₀ = 0.0411 Pa·s`, `α = 2.42e-8 1/Pa`,
 //! Barus, incompressible, `E′ = 219.8 GPa`), `R = 0.02 m`; `L = 0` is isoviscous.
 
-use ehl::contact::paper_e_prime;
-use ehl::{Domain, EhlError, LineContact, Lubricant, SteadyOptions, Viscosity};
+mod common;
+
+use ehl::{Domain, Lubricant, SteadyOptions};
 use std::time::Instant;
 
 /// What the solver did on one converged cell.
@@ -54,10 +55,8 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut grids = vec![129usize, 257, 1025, 4097, 16385];
     let mut domain = Domain::Auto;
-    let mut ms = vec![
-        0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0,
-    ];
-    let mut ls = vec![0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
+    let mut ms = common::MAP_M.to_vec();
+    let mut ls = common::MAP_L.to_vec();
     let mut max_m = f64::INFINITY;
     let mut show_steps = false;
     let mut show_films = false;
@@ -93,7 +92,6 @@ fn main() {
         }
     }
     opts.domain = domain;
-    let paper = Lubricant::paper();
     println!("domain {domain:?}; cells: Newton steps on the finest grid, or the error kind");
     for &n in &grids {
         opts.nodes = n;
@@ -114,21 +112,7 @@ fn main() {
                     print!("{:>6}", "");
                     continue;
                 }
-                let lub = if l == 0.0 {
-                    Lubricant::new(paper.eta0, Viscosity::Constant, paper.density).expect("valid")
-                } else {
-                    paper
-                };
-                let c = LineContact::from_moes(
-                    m,
-                    l,
-                    0.02,
-                    paper_e_prime(),
-                    paper.eta0,
-                    Lubricant::PAPER_ALPHA,
-                    1.0,
-                )
-                .expect("valid Moes point");
+                let (c, lub) = common::moes_cell(m, l);
                 let t = Instant::now();
                 let r = ehl::solve_steady(&c, &lub, &opts);
                 let dt = t.elapsed().as_secs_f64();
@@ -176,12 +160,7 @@ fn main() {
                         });
                         (s.info.iterations + s.info.watchdog_steps).to_string()
                     }
-                    Err(EhlError::NotConverged { .. }) => "nc".into(),
-                    Err(EhlError::Unresolved { .. }) => "un".into(),
-                    Err(EhlError::ViscosityOverflow { .. }) => "ov".into(),
-                    Err(EhlError::FilmCollapsed { .. }) => "fc".into(),
-                    Err(EhlError::Diverged { .. }) => "dv".into(),
-                    Err(e) => format!("?{e}"),
+                    Err(e) => common::error_kind(&e).map_or_else(|| format!("?{e}"), String::from),
                 };
                 print!("{cell:>6}");
                 use std::io::Write;
