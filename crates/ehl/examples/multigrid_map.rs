@@ -18,7 +18,9 @@
 //! watchdog took K Newton steps after it and kept / dropped them) and `films=1` (after each
 //! grid's table, the central and minimum film of every converged cell in Moes units, its
 //! largest pressure in GPa with `αp` there, and how many nodes hold a viscosity that
-//! overflows double precision). Per cell it prints the Newton steps on the
+//! overflows double precision), `reps=K` (each cell's time is the fastest of K solves; one
+//! by default) and `growth=1` (after the last grid, the ratio of each cell's time and work
+//! units on the last grid to those on the first). Per cell it prints the Newton steps on the
 //! finest grid, or the error kind (`nc` not converged, `ov` not converged where the viscosity
 //! overflows double precision, `un` unresolved, `fc` film collapsed,
 //! `dv` diverged); per grid a summary: cells converged, Newton steps and multigrid cycles on
@@ -60,6 +62,8 @@ fn main() {
     let mut max_m = f64::INFINITY;
     let mut show_steps = false;
     let mut show_films = false;
+    let mut show_growth = false;
+    let mut reps = 1usize;
     let mut opts = SteadyOptions::default();
     for (i, a) in args.iter().enumerate() {
         if let Some((k, v)) = a.split_once('=') {
@@ -71,6 +75,8 @@ fn main() {
                 "maxm" => max_m = v.parse().expect("number"),
                 "steps" => show_steps = v != "0",
                 "films" => show_films = v != "0",
+                "growth" => show_growth = v != "0",
+                "reps" => reps = v.parse::<usize>().expect("count").max(1),
                 "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
                 "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
                 "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
@@ -93,7 +99,11 @@ fn main() {
     }
     opts.domain = domain;
     println!("domain {domain:?}; cells: Newton steps on the finest grid, or the error kind");
+    // Per grid, per cell (row-major over L then M): the time (ms) and work units of a
+    // converged cell.
+    let mut per_grid: Vec<Vec<Option<(f64, f64)>>> = Vec::new();
     for &n in &grids {
+        let mut cells_here = Vec::new();
         opts.nodes = n;
         println!("\nN = {n}");
         print!("{:>6}", "L \\ M");
@@ -110,12 +120,20 @@ fn main() {
             for &m in &ms {
                 if m > max_m {
                     print!("{:>6}", "");
+                    cells_here.push(None);
                     continue;
                 }
                 let (c, lub) = common::moes_cell(m, l);
                 let t = Instant::now();
                 let r = ehl::solve_steady(&c, &lub, &opts);
-                let dt = t.elapsed().as_secs_f64();
+                let mut dt = t.elapsed().as_secs_f64();
+                if r.is_ok() {
+                    for _ in 1..reps {
+                        let t = Instant::now();
+                        let _ = std::hint::black_box(ehl::solve_steady(&c, &lub, &opts));
+                        dt = dt.min(t.elapsed().as_secs_f64());
+                    }
+                }
                 tried += 1;
                 let cell = match r {
                     Ok(s) => {
@@ -152,6 +170,7 @@ fn main() {
                                 p_max * if l == 0.0 { 0.0 } else { Lubricant::PAPER_ALPHA },
                             ));
                         }
+                        cells_here.push(Some((dt * 1e3, s.info.work_units)));
                         stats.push(Cell {
                             steps: (s.info.iterations + s.info.watchdog_steps) as f64,
                             cycles: s.info.cycles as f64,
@@ -160,7 +179,10 @@ fn main() {
                         });
                         (s.info.iterations + s.info.watchdog_steps).to_string()
                     }
-                    Err(e) => common::error_kind(&e).map_or_else(|| format!("?{e}"), String::from),
+                    Err(e) => {
+                        cells_here.push(None);
+                        common::error_kind(&e).map_or_else(|| format!("?{e}"), String::from)
+                    }
                 };
                 print!("{cell:>6}");
                 use std::io::Write;
@@ -177,6 +199,51 @@ fn main() {
         let (tm, tmx) = median_max(&stats, |s| s.ms);
         println!(
             "N = {n}: {ok}/{tried} converged; median/max Newton steps {it}/{itx}, cycles {cy}/{cyx}, work units {wu:.0}/{wux:.0}, time {tm:.2}/{tmx:.1} ms"
+        );
+        per_grid.push(cells_here);
+    }
+    if show_growth && grids.len() >= 2 {
+        print_growth(&grids, &ms, &ls, &per_grid);
+    }
+}
+
+/// The ratio of each cell's time (and work units) on the last grid to the first, where both
+/// converged, with the cells whose time ratio is at most 20 counted.
+fn print_growth(grids: &[usize], ms: &[f64], ls: &[f64], per_grid: &[Vec<Option<(f64, f64)>>]) {
+    let (n0, n1) = (grids[0], grids[grids.len() - 1]);
+    let (first, last) = (&per_grid[0], &per_grid[per_grid.len() - 1]);
+    println!("\ntime on {n1} nodes over time on {n0} nodes (work units in brackets)");
+    print!("{:>6}", "L \\ M");
+    for m in ms {
+        print!("{m:>12}");
+    }
+    println!();
+    let (mut within, mut both) = (0, 0);
+    let mut ratios = Vec::new();
+    for (r, l) in ls.iter().enumerate() {
+        print!("{l:>6}");
+        for c in 0..ms.len() {
+            let i = r * ms.len() + c;
+            match (first[i], last[i]) {
+                (Some((t0, w0)), Some((t1, w1))) => {
+                    let q = t1 / t0;
+                    both += 1;
+                    if q <= 20.0 {
+                        within += 1;
+                    }
+                    ratios.push(q);
+                    print!("{:>12}", format!("{q:.1} ({:.2})", w1 / w0));
+                }
+                _ => print!("{:>12}", "-"),
+            }
+        }
+        println!();
+    }
+    ratios.sort_by(f64::total_cmp);
+    if let (Some(lo), Some(hi)) = (ratios.first(), ratios.last()) {
+        println!(
+            "{within}/{both} cells within 20x; time ratio median {:.1}, range {lo:.1} … {hi:.1}",
+            ratios[ratios.len() / 2]
         );
     }
 }
