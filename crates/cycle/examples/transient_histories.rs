@@ -4,9 +4,13 @@
 //! took, the Newton steps and multigrid cycles per level (mean and largest, sub-steps
 //! included), the largest residual and film error, and the wall time per level.
 //!
-//! `cargo run --release -p cycle --example transient_histories -- [N,N,…] [XA,XB]`
+//! `cargo run --release -p cycle --example transient_histories -- [N,N,…] [XA,XB] [key=value …]`
 //! (default `257,1025,4097` on the transient's default, flooded domain; `XA,XB` fixes the domain
-//! in half-widths).
+//! in half-widths). Options of the levels' Newton–multigrid solver (`ehl::MultigridOptions`):
+//! `reuse=` (the merit below which a Newton step keeps the previous step's preconditioner, 0
+//! for never), `wd=` and `wdx=` (the watchdog's Newton steps, and those it may take past them
+//! while they converge fast) and `tails=0` (no settling of the pressure tails before each
+//! Newton step).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -22,12 +26,25 @@ fn history(kind: FollowerKind) -> Vec<TimeLevel> {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let grids: Vec<usize> = args
+    let mut multigrid = TransientOptions::default().multigrid;
+    let mut positional = Vec::new();
+    for a in std::env::args().skip(1) {
+        match a.split_once('=') {
+            Some((k, v)) => match k {
+                "reuse" => multigrid.preconditioner_reuse = v.parse().expect("number"),
+                "wd" => multigrid.watchdog_steps = v.parse().expect("count"),
+                "wdx" => multigrid.watchdog_fast_steps = v.parse().expect("count"),
+                "tails" => multigrid.settle_tails = v != "0",
+                _ => panic!("unknown option {k}"),
+            },
+            None => positional.push(a),
+        }
+    }
+    let grids: Vec<usize> = positional
         .first()
         .map(|a| a.split(',').map(|x| x.parse().expect("nodes")).collect())
         .unwrap_or_else(|| vec![257, 1025, 4097]);
-    let domain = args.get(1).map(|a| {
+    let domain = positional.get(1).map(|a| {
         let (x, y) = a.split_once(',').expect("XA,XB");
         (x.parse::<f64>().expect("XA"), y.parse::<f64>().expect("XB"))
     });
@@ -41,6 +58,7 @@ fn main() {
         let levels = history(kind);
         for &n in &grids {
             let mut opts = TransientOptions::default().with_nodes(n);
+            opts.multigrid = multigrid;
             if let Some((xa, xb)) = domain {
                 opts = opts.with_domain(xa, xb);
             }

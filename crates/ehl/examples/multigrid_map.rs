@@ -11,7 +11,8 @@
 //! (the largest M solved on each grid: the cells above it are skipped, e.g. M ≤ 200 at 65537
 //! nodes), `tol=`, `ftol=` (the tolerances), `pre=`, `post=` (the relaxation sweeps before
 //! and after the coarse-grid correction), `wd=` (the watchdog's largest number of Newton
-//! steps, 0 for none), `reuse=` (the merit below which a Newton step keeps the previous
+//! steps, 0 for none), `wdx=` (the steps it may take past them while they converge fast, 0
+//! for none), `reuse=` (the merit below which a Newton step keeps the previous
 //! step's preconditioner, 0 for never) and `steps=1` (after each grid's table, the Newton
 //! steps of every converged cell: step length `t`, with `*` where the merit rose and the
 //! shortest trial was kept, the linear solve's residual reduction, and `+wK` / `-wK` where the
@@ -78,6 +79,7 @@ fn main() {
                 "growth" => show_growth = v != "0",
                 "reps" => reps = v.parse::<usize>().expect("count").max(1),
                 "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
+                "wdx" => opts.multigrid.watchdog_fast_steps = v.parse().expect("count"),
                 "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
                 "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
                 "tol" => opts.multigrid.tolerance = v.parse().expect("number"),

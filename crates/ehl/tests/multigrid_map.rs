@@ -183,6 +183,53 @@ fn hard_corner_converges_at_4097() {
     assert_eq!(ok, 9);
 }
 
+/// The watchdog goes on past its steps while they converge fast. At M = 200, L = 30 on 513
+/// nodes the first Newton step is cut to a quarter. From the full step, the watchdog's steps
+/// reduce the merit by the ratios 0.93, 0.81, 0.61, 0.52 and 0.38. After its fifth step the
+/// merit is still 2.5 times the line search's. The sixth step (ratio 0.22) takes it below,
+/// and the state is kept. A watchdog stopped at five steps (`watchdog_fast_steps = 0`) is
+/// dropped there instead, and the solve goes back to the line search's state. That happens
+/// five times in a row, and the solve takes 39 Newton steps, the watchdog's counted.
+#[test]
+fn the_watchdog_goes_on_while_it_converges_fast() {
+    let (c, lub) = case(200.0, 30.0);
+    let run = |fast: usize| {
+        let mut opts = SteadyOptions::default()
+            .with_nodes(513)
+            .with_solver(Solver::Multigrid);
+        opts.multigrid.watchdog_fast_steps = fast;
+        let s = ehl::solve_steady(&c, &lub, &opts).expect("converges");
+        check_any_grid(&s);
+        s
+    };
+    let defaults = SteadyOptions::default().multigrid;
+    let (limit, fast) = (defaults.watchdog_steps, defaults.watchdog_fast_steps);
+    let s = run(fast);
+    let first = &s.info.steps[0];
+    let stopped = run(0);
+    let total = |s: &SteadySolution| s.info.iterations + s.info.watchdog_steps;
+    eprintln!(
+        "M = 200, L = 30, N = 513: {} Newton steps (first step t = {}, its watchdog {} steps, kept {}); {} with the watchdog stopped at {limit}",
+        total(&s),
+        first.step_length,
+        first.watchdog_steps,
+        first.watchdog_kept,
+        total(&stopped)
+    );
+    assert!(first.step_length < 1.0);
+    assert!(first.watchdog_steps > limit && first.watchdog_steps <= limit + fast);
+    assert!(first.watchdog_kept);
+    assert!(total(&s) <= 12);
+    assert!(total(&stopped) >= 30);
+    assert!(
+        stopped
+            .info
+            .steps
+            .iter()
+            .all(|st| st.watchdog_steps <= limit)
+    );
+}
+
 /// Observed order `p = log₂(|f_{N/2} − f_{N/4}| / |f_N − f_{N/2}|)` of a film over a grid
 /// sequence doubling the intervals (Roache 1998).
 fn orders(f: &[f64]) -> Vec<f64> {

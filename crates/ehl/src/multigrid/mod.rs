@@ -37,7 +37,9 @@
 //!   complementarity violation and the relative load error, `crate::problem::Level::merit`)
 //!   decreases and the film stays positive where the fluid is pressurised. Where the line
 //!   search cuts the step, a watchdog (Chamberlain, Powell, Lemaréchal & Pedersen 1982) takes
-//!   the full step and up to [`MultigridOptions::watchdog_steps`] Newton steps from it, and
+//!   the full step and up to [`MultigridOptions::watchdog_steps`] Newton steps from it (and
+//!   up to [`MultigridOptions::watchdog_fast_steps`] more while each of them at least halves
+//!   the merit), and
 //!   keeps them if they reach a lower merit than the line search; next to an outlet pressure
 //!   spike resolved by a node, where the flow coefficient changes by orders of magnitude
 //!   between neighbours, the full step raises the merit although it heads for the solution.
@@ -113,6 +115,9 @@ pub struct MultigridOptions {
     /// Largest number of Newton steps of the watchdog after a step whose line search cut it
     /// (0: none).
     pub watchdog_steps: usize,
+    /// Newton steps the watchdog may take past [`Self::watchdog_steps`] while each of them at
+    /// least halves the merit (0: none).
+    pub watchdog_fast_steps: usize,
     /// Whether each Newton step first settles the pressure tails far from the contact where a
     /// dry node asks for pressure (`tail`). On for time levels ([`Self::transient`]), whose
     /// tails move from one level to the next; off for a steady solve from the full-multigrid
@@ -144,6 +149,7 @@ impl Default for MultigridOptions {
             preconditioner_reuse: 1e-3,
             nonlinear_sweeps: 1,
             watchdog_steps: 5,
+            watchdog_fast_steps: 5,
             settle_tails: false,
             switch: 2.0,
             omega_gs: 1.0,
@@ -168,7 +174,11 @@ impl MultigridOptions {
     /// of the reversal history of the tests stops a step early with its film 0.6 % off (at
     /// 1e-5, 3e-5). Against V(2,1) on the paper's histories at 257, 513 and 1025 nodes, the
     /// Newton steps and cycles per level are the same within 2 % and the levels cost 18, 13
-    /// and 12 % less.
+    /// and 12 % less. The watchdog stops at its five steps (`watchdog_fast_steps = 0`): from
+    /// the close start of a level, going on while its steps converge fast changes the mean
+    /// Newton steps per level of the paper's histories by 1.5 % at most (513 … 4097 nodes,
+    /// `cargo run --release -p cycle --example transient_histories -- 513,1025,2049,4097
+    /// wdx=5`).
     pub fn transient() -> Self {
         Self {
             tolerance: 1e-6,
@@ -176,6 +186,7 @@ impl MultigridOptions {
             nonlinear_sweeps: 0,
             pre_sweeps: 1,
             settle_tails: true,
+            watchdog_fast_steps: 0,
             ..Self::default()
         }
     }
@@ -375,6 +386,18 @@ impl std::fmt::Debug for Hierarchy {
 /// flooded, stopping at a 33-node grid instead takes 2.5 times the cycles per time level). On
 /// a wide (flooded) domain the linear solves stop at the first grid this fine.
 pub const COARSEST_SPACING: f64 = 0.5;
+
+/// The merit ratio per step below which the watchdog goes on past its
+/// [`MultigridOptions::watchdog_steps`] (up to [`MultigridOptions::watchdog_fast_steps`]
+/// more). From the full step next to an outlet spike the watchdog's Newton steps first creep
+/// (merit ratios 0.8–0.95 a step), then converge fast. Stopped at its last step while its merit still falls (ratios 0.3–0.9 in
+/// that step on the Moes map), a watchdog is dropped: the solve goes back to the line
+/// search's state, where the next step is cut again and a new watchdog starts. Over the Moes
+/// map (91 cells) at 513, 1025 and 4097 nodes the rule takes 7 %, 5 % and 4 % fewer Newton
+/// steps (the watchdog's counted), and at most 15, 10 and 13 in a cell instead of 39, 16 and
+/// 21 (`cargo run --release -p ehl --example multigrid_map -- 513,1025,4097`, and the same
+/// with `wdx=0`).
+const WATCHDOG_FAST_REDUCTION: f64 = 0.5;
 
 /// The most nodes of a coarsest grid, solved by dense LU (`O(n³)`).
 const DENSE_MAX_NODES: usize = 129;
@@ -1090,7 +1113,10 @@ impl Hierarchy {
     /// step is taken, then up to `steps` Newton steps with the line search, and the state is
     /// kept as soon as its merit ([`Level::merit`]) is below both `merit0`, the merit before
     /// the step, and the merit the line search reached; otherwise the line search's state is
-    /// restored.
+    /// restored. Past `steps` it goes on, up to [`MultigridOptions::watchdog_fast_steps`] more,
+    /// while each step reduces the merit at least [`WATCHDOG_FAST_REDUCTION`]-fold: the
+    /// iteration has reached its fast convergence, and the state is a few steps from being
+    /// kept.
     ///
     /// Next to an outlet pressure spike resolved by a node or two the flow coefficient changes
     /// by many orders of magnitude between neighbours and the Newton model of the full step is
@@ -1128,11 +1154,14 @@ impl Hierarchy {
         lv.h0 = self.h0_save + self.z[n];
         lv.update(c, fluid);
         let target = merit_ls.min(merit0);
-        if lv.min_wet_film() > 0.0
-            && lv.load() >= LEAST_LOAD * lv.load_target
-            && lv.merit(c).is_finite()
-        {
-            for _ in 0..steps {
+        let mut last = lv.merit(c);
+        if lv.min_wet_film() > 0.0 && lv.load() >= LEAST_LOAD * lv.load_target && last.is_finite() {
+            // The merit's ratio over the last step.
+            let mut ratio = 1.0;
+            for j in 0..steps + opts.watchdog_fast_steps {
+                if j >= steps && ratio > WATCHDOG_FAST_REDUCTION {
+                    break;
+                }
                 let (rep, _) = self.newton_direction(k, c, fluid, cp, opts, f64::INFINITY);
                 w.cycles += rep.iterations;
                 w.steps += 1;
@@ -1144,6 +1173,8 @@ impl Hierarchy {
                     Some((r, l)) => Level::merit_of(r, l),
                     None => self.levels[k].merit(c),
                 };
+                ratio = merit / last;
+                last = merit;
                 if merit < target {
                     w.kept = true;
                     return w;
