@@ -27,8 +27,6 @@
 
 mod common;
 
-use ehl::SteadyOptions;
-
 /// `log₂|(f₁ − f₀)/(f₂ − f₁)|` of the last three values.
 fn order(f: &[f64]) -> f64 {
     let k = f.len();
@@ -47,31 +45,20 @@ enum Outcome {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut grids = vec![4097usize, 8193, 16385];
-    let mut ms = common::MAP_M.to_vec();
-    let mut ls = common::MAP_L.to_vec();
-    let mut max_m = f64::INFINITY;
+    let common::MapArgs {
+        grids,
+        ms,
+        ls,
+        max_m,
+        opts,
+        options,
+        ..
+    } = common::MapArgs::parse(&[4097, 8193, 16385]);
     let mut show_films = false;
-    let mut opts = SteadyOptions::default();
-    for (i, a) in args.iter().enumerate() {
-        if let Some((k, v)) = a.split_once('=') {
-            let list =
-                || -> Vec<f64> { v.split(',').map(|x| x.parse().expect("number")).collect() };
-            match k {
-                "ms" => ms = list(),
-                "ls" => ls = list(),
-                "maxm" => max_m = v.parse().expect("number"),
-                "tol" => opts.multigrid.tolerance = v.parse().expect("number"),
-                "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
-                "films" => show_films = v != "0",
-                _ => panic!("unknown option {k}"),
-            }
-        } else if i == 0 {
-            grids = a
-                .split(',')
-                .map(|x| x.parse().expect("node count"))
-                .collect();
+    for (k, v) in &options {
+        match k.as_str() {
+            "films" => show_films = v != "0",
+            _ => panic!("unknown option {k}"),
         }
     }
     assert!(grids.len() >= 3, "at least three grids");

@@ -33,7 +33,7 @@
 
 mod common;
 
-use ehl::{Domain, Lubricant, SteadyOptions};
+use ehl::{Domain, Lubricant};
 use std::time::Instant;
 
 /// What the solver did on one converged cell.
@@ -55,49 +55,39 @@ fn median_max(cells: &[Cell], f: impl Fn(&Cell) -> f64) -> (f64, f64) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut grids = vec![129usize, 257, 1025, 4097, 16385];
+    let common::MapArgs {
+        grids,
+        ms,
+        ls,
+        max_m,
+        mut opts,
+        options,
+        positional,
+    } = common::MapArgs::parse(&[129, 257, 1025, 4097, 16385]);
     let mut domain = Domain::Auto;
-    let mut ms = common::MAP_M.to_vec();
-    let mut ls = common::MAP_L.to_vec();
-    let mut max_m = f64::INFINITY;
     let mut show_steps = false;
     let mut show_films = false;
     let mut show_growth = false;
     let mut reps = 1usize;
-    let mut opts = SteadyOptions::default();
-    for (i, a) in args.iter().enumerate() {
-        if let Some((k, v)) = a.split_once('=') {
-            let list =
-                || -> Vec<f64> { v.split(',').map(|x| x.parse().expect("number")).collect() };
-            match k {
-                "ms" => ms = list(),
-                "ls" => ls = list(),
-                "maxm" => max_m = v.parse().expect("number"),
-                "steps" => show_steps = v != "0",
-                "films" => show_films = v != "0",
-                "growth" => show_growth = v != "0",
-                "reps" => reps = v.parse::<usize>().expect("count").max(1),
-                "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
-                "wdx" => opts.multigrid.watchdog_fast_steps = v.parse().expect("count"),
-                "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
-                "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
-                "tol" => opts.multigrid.tolerance = v.parse().expect("number"),
-                "ftol" => opts.multigrid.film_tolerance = v.parse().expect("number"),
-                "pre" => opts.multigrid.pre_sweeps = v.parse().expect("count"),
-                "post" => opts.multigrid.post_sweeps = v.parse().expect("count"),
-                "reuse" => opts.multigrid.preconditioner_reuse = v.parse().expect("number"),
-                _ => panic!("unknown option {k}"),
-            }
-        } else if i == 0 {
-            grids = a
-                .split(',')
-                .map(|x| x.parse().expect("node count"))
-                .collect();
-        } else if a != "auto" {
-            let (x, y) = a.split_once(',').expect("XA,XB");
-            domain = Domain::Fixed(x.parse().expect("XA"), y.parse().expect("XB"));
+    for (k, v) in &options {
+        match k.as_str() {
+            "steps" => show_steps = v != "0",
+            "films" => show_films = v != "0",
+            "growth" => show_growth = v != "0",
+            "reps" => reps = v.parse::<usize>().expect("count").max(1),
+            "wd" => opts.multigrid.watchdog_steps = v.parse().expect("count"),
+            "wdx" => opts.multigrid.watchdog_fast_steps = v.parse().expect("count"),
+            "fmg" => opts.multigrid.fmg_iterations = v.parse().expect("count"),
+            "kry" => opts.multigrid.krylov_iterations = v.parse().expect("count"),
+            "pre" => opts.multigrid.pre_sweeps = v.parse().expect("count"),
+            "post" => opts.multigrid.post_sweeps = v.parse().expect("count"),
+            "reuse" => opts.multigrid.preconditioner_reuse = v.parse().expect("number"),
+            _ => panic!("unknown option {k}"),
         }
+    }
+    if let Some(a) = positional.first().filter(|a| *a != "auto") {
+        let (x, y) = a.split_once(',').expect("XA,XB");
+        domain = Domain::Fixed(x.parse().expect("XA"), y.parse().expect("XB"));
     }
     opts.domain = domain;
     println!("domain {domain:?}; cells: Newton steps on the finest grid, or the error kind");

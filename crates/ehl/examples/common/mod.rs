@@ -1,8 +1,9 @@
 //! What the Moes-map examples share: the map's cells, the contact and lubricant of a cell,
-//! and the short names of the solver's errors in their tables.
+//! the short names of the solver's errors in their tables, and the command-line options
+//! common to them.
 
 use ehl::contact::paper_e_prime;
-use ehl::{EhlError, LineContact, Lubricant, Viscosity};
+use ehl::{EhlError, LineContact, Lubricant, SteadyOptions, Viscosity};
 
 /// The map's Moes M.
 pub const MAP_M: [f64; 13] = [
@@ -44,5 +45,56 @@ pub fn error_kind(e: &EhlError) -> Option<&'static str> {
         EhlError::FilmCollapsed { .. } => Some("fc"),
         EhlError::Diverged { .. } => Some("dv"),
         _ => None,
+    }
+}
+
+/// The command line of a map example: the grids (the first argument that is not `key=value`),
+/// `ms=`, `ls=` (comma lists of the map's M and L), `maxm=` (the largest M solved), `tol=`,
+/// `ftol=` (the tolerances, into `opts`), and what is left for the example: its own
+/// `key=value` options and the other plain arguments, in order.
+pub struct MapArgs {
+    pub grids: Vec<usize>,
+    pub ms: Vec<f64>,
+    pub ls: Vec<f64>,
+    pub max_m: f64,
+    pub opts: SteadyOptions,
+    pub options: Vec<(String, String)>,
+    pub positional: Vec<String>,
+}
+
+impl MapArgs {
+    /// The process's arguments, with `grids` where none are given.
+    pub fn parse(grids: &[usize]) -> Self {
+        let mut a = Self {
+            grids: grids.to_vec(),
+            ms: MAP_M.to_vec(),
+            ls: MAP_L.to_vec(),
+            max_m: f64::INFINITY,
+            opts: SteadyOptions::default(),
+            options: Vec::new(),
+            positional: Vec::new(),
+        };
+        for (i, arg) in std::env::args().skip(1).enumerate() {
+            if let Some((k, v)) = arg.split_once('=') {
+                let list =
+                    || -> Vec<f64> { v.split(',').map(|x| x.parse().expect("number")).collect() };
+                match k {
+                    "ms" => a.ms = list(),
+                    "ls" => a.ls = list(),
+                    "maxm" => a.max_m = v.parse().expect("number"),
+                    "tol" => a.opts.multigrid.tolerance = v.parse().expect("number"),
+                    "ftol" => a.opts.multigrid.film_tolerance = v.parse().expect("number"),
+                    _ => a.options.push((k.to_string(), v.to_string())),
+                }
+            } else if i == 0 {
+                a.grids = arg
+                    .split(',')
+                    .map(|x| x.parse().expect("node count"))
+                    .collect();
+            } else {
+                a.positional.push(arg);
+            }
+        }
+        a
     }
 }
