@@ -341,11 +341,11 @@ fn films_converge_at_second_order_across_the_middle_of_the_map() {
 }
 
 /// The solver's behaviour on the textbook case M = 20, L = 10 at N = 1025 (6 grids, FMG
-/// start). Measured: 4 Newton steps on the finest grid, 6 multigrid cycles (FGMRES
-/// iterations) in all, 98 work units (one FFT deflection on the finest grid each, FMG start
-/// included), a geometric-mean residual reduction of 0.011 per Newton step and a film error
-/// estimate of 2.4e-8 (tolerance 1e-6); the residual after each Newton step 6.6e-4, 1.8e-6,
-/// 3.2e-8, 8.0e-10. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 150 work units,
+/// start). Measured: 4 Newton steps on the finest grid, 7 multigrid cycles (FGMRES
+/// iterations) in all, 103 work units (one FFT deflection on the finest grid each, FMG start
+/// included), a geometric-mean residual reduction of 0.0089 per Newton step and a film error
+/// estimate of 2.3e-7 (tolerance 1e-6); the residual after each Newton step 6.6e-4, 1.8e-6,
+/// 3.6e-8, 4.6e-10. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 150 work units,
 /// a mean reduction ≤ 0.05 per Newton step, every step after the first reducing the
 /// residual at least tenfold, and the film error estimate below the film tolerance.
 #[test]

@@ -683,10 +683,11 @@ impl Hierarchy {
         }
     }
 
-    /// From a close start: Newton–multigrid steps on the finest grid alone, at most
-    /// `finest_steps` of them; if they have not converged by then, a full-multigrid pass from
-    /// the start (injected to the coarser grids, [`FmgStart::Current`]) and Newton steps on
-    /// the finest grid to the tolerances. The returned counts are those of both. (The pass
+    /// From a close start (the finest grid's state as [`Self::set_state`] or
+    /// [`Self::set_state_central_film`] left it, its fields current): Newton–multigrid steps
+    /// on the finest grid alone, at most `finest_steps` of them; if they have not converged by
+    /// then, a full-multigrid pass from the start (injected to the coarser grids,
+    /// [`FmgStart::Current`]) and Newton steps on the finest grid to the tolerances. The returned counts are those of both. (The pass
     /// starts from the start, not from the state the steps reached: steps that creep can leave
     /// a state the coarse grids do not improve.)
     pub fn iterate_escalating(
@@ -831,7 +832,10 @@ impl Hierarchy {
         fine.update(c, fluid);
     }
 
-    /// Projected Newton steps on grid `k` with multigrid linear solves over grids `0 ..= k`.
+    /// Projected Newton steps on grid `k` with multigrid linear solves over grids `0 ..= k`,
+    /// from its state as it stands: its fields must be those of that state
+    /// ([`Level::update`] since the pressure, `H₀` or the film correction last changed, as
+    /// every caller leaves them).
     fn newton_mg(
         &mut self,
         k: usize,
@@ -843,7 +847,6 @@ impl Hierarchy {
         let cp = opts.cycle_params();
         let mut out = Outcome::default();
         self.precond = None;
-        self.levels[k].update(c, fluid);
         let mut films = film_triple(&self.levels[k]);
         let mut prev_change: Option<f64> = None;
         let (r, l) = self.levels[k].measure(c);
@@ -854,8 +857,7 @@ impl Hierarchy {
         let mut known = Some((r, l));
         for it in 0..stop.max_iter {
             if opts.nonlinear_sweeps > 0 {
-                self.nonlinear_sweeps(k, c, fluid, (&cp, opts), stop.tolerance);
-                known = None;
+                known = self.nonlinear_sweeps(k, c, fluid, (&cp, opts), stop.tolerance, known);
             }
             let merit0 = self.extend_free_boundaries(k, c, fluid, known, opts.settle_tails);
             let step_opts = MultigridOptions {
@@ -1196,7 +1198,9 @@ impl Hierarchy {
     }
 
     /// `opts.nonlinear_sweeps` sweeps of the banded relaxation of grid `k`, each relinearised
-    /// at the current state, with the line search of a Newton step (`H₀` unchanged).
+    /// at the current state, with the line search of a Newton step (`H₀` unchanged). `known` is
+    /// the measure of the state as it stands, if known; returns that of the state it leaves,
+    /// if known.
     fn nonlinear_sweeps(
         &mut self,
         k: usize,
@@ -1204,10 +1208,11 @@ impl Hierarchy {
         fluid: &dyn Fluid,
         (cp, opts): (&CycleParams, &MultigridOptions),
         tolerance: f64,
-    ) {
+        mut known: Option<(f64, f64)>,
+    ) -> Option<(f64, f64)> {
         let n = self.levels[k].n;
         for _ in 0..opts.nonlinear_sweeps {
-            self.extend_free_boundaries(k, c, fluid, None, opts.settle_tails);
+            self.extend_free_boundaries(k, c, fluid, known.take(), opts.settle_tails);
             self.set_held(k, c);
             linear::prepare_smoother(&self.levels[k], &mut self.lins[k], c, cp);
             let lv = &self.levels[k];
@@ -1221,6 +1226,7 @@ impl Hierarchy {
                     (lv.residual_at(i, c), 1.0 / (s * active.sqrt()))
                 };
             }
+            self.rhs[n] = lv.load_target - lv.load();
             self.load_weight = 1.0 / lv.load_target.abs().max(1e-300);
             self.z[..=n].fill(0.0);
             self.lins[k].smoother.sweep(
@@ -1230,10 +1236,13 @@ impl Hierarchy {
                 cp.omega_gs,
                 cp.omega_ja,
             );
-            if !self.line_search(k, c, fluid, tolerance, None) {
+            let phi0 = self.direction_merit(k);
+            if !self.line_search(k, c, fluid, tolerance, Some(phi0)) {
                 break;
             }
+            known = self.trial_measure.take();
         }
+        known
     }
 
     /// The line search's merit at the state of the last Newton direction of grid `k`: the
