@@ -390,12 +390,12 @@ pub const COARSEST_SPACING: f64 = 0.5;
 /// The merit ratio per step below which the watchdog goes on past its
 /// [`MultigridOptions::watchdog_steps`] (up to [`MultigridOptions::watchdog_fast_steps`]
 /// more). From the full step next to an outlet spike the watchdog's Newton steps first creep
-/// (merit ratios 0.8–0.95 a step), then converge fast. Stopped at its last step while its merit still falls (ratios 0.3–0.9 in
-/// that step on the Moes map), a watchdog is dropped: the solve goes back to the line
-/// search's state, where the next step is cut again and a new watchdog starts. Over the Moes
-/// map (91 cells) at 513, 1025 and 4097 nodes the rule takes 7 %, 5 % and 4 % fewer Newton
-/// steps (the watchdog's counted), and at most 15, 10 and 13 in a cell instead of 39, 16 and
-/// 21 (`cargo run --release -p ehl --example multigrid_map -- 513,1025,4097`, and the same
+/// (merit ratios 0.8–0.95 a step), then converge fast. Stopped at its last step while its
+/// merit still falls (ratios 0.3–0.9 in that step on the Moes map), a watchdog is dropped:
+/// the solve goes back to the line search's state, where the next step is cut again and a new
+/// watchdog starts. Over the Moes map (91 cells) at 513, 1025 and 4097 nodes the rule takes
+/// 7 %, 5 % and 4 % fewer Newton steps (the watchdog's counted), and at most 15, 10 and 13 in
+/// a cell instead of 39, 16 and 21 (`cargo run --release -p ehl --example multigrid_map -- 513,1025,4097`, and the same
 /// with `wdx=0`).
 const WATCHDOG_FAST_REDUCTION: f64 = 0.5;
 
@@ -687,9 +687,9 @@ impl Hierarchy {
     /// [`Self::set_state_central_film`] left it, its fields current): Newton–multigrid steps
     /// on the finest grid alone, at most `finest_steps` of them; if they have not converged by
     /// then, a full-multigrid pass from the start (injected to the coarser grids,
-    /// [`FmgStart::Current`]) and Newton steps on the finest grid to the tolerances. The returned counts are those of both. (The pass
-    /// starts from the start, not from the state the steps reached: steps that creep can leave
-    /// a state the coarse grids do not improve.)
+    /// [`FmgStart::Current`]) and Newton steps on the finest grid to the tolerances. The
+    /// returned counts are those of both. (The pass starts from the start, not from the state
+    /// the steps reached: steps that creep can leave a state the coarse grids do not improve.)
     pub fn iterate_escalating(
         &mut self,
         c: &Coefficients,
@@ -1215,19 +1215,8 @@ impl Hierarchy {
             self.extend_free_boundaries(k, c, fluid, known.take(), opts.settle_tails);
             self.set_held(k, c);
             linear::prepare_smoother(&self.levels[k], &mut self.lins[k], c, cp);
-            let lv = &self.levels[k];
-            let held = &self.lins[k].lin.held;
-            let active = held.iter().filter(|h| !**h).count().max(1) as f64;
-            for (i, h) in held.iter().enumerate() {
-                (self.rhs[i], self.weights[i]) = if *h {
-                    (0.0, 0.0)
-                } else {
-                    let s = lv.term_scale(i, c).max(1e-300);
-                    (lv.residual_at(i, c), 1.0 / (s * active.sqrt()))
-                };
-            }
-            self.rhs[n] = lv.load_target - lv.load();
-            self.load_weight = 1.0 / lv.load_target.abs().max(1e-300);
+            // The residuals and row weights of a Newton step (the load row is not swept).
+            self.assemble_newton_rhs(k, c);
             self.z[..=n].fill(0.0);
             self.lins[k].smoother.sweep(
                 &self.rhs[..n],
