@@ -10,7 +10,10 @@
 //! `reuse=` (the merit below which a Newton step keeps the previous step's preconditioner, 0
 //! for never), `wd=` and `wdx=` (the watchdog's Newton steps, and those it may take past them
 //! while they converge fast) and `tails=0` (no settling of the pressure tails before each
-//! Newton step).
+//! Newton step); `levels=1` prints after the table, for each history and grid, the Newton
+//! steps per solve (sub-steps included), the mean Newton steps of the levels solved in one
+//! step with and without an outlet pressure spike (largest pressure above or below 1.2 p_H),
+//! and every level as `index:steps/solves:P_max` (`P_max` the largest pressure over p_H).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -28,6 +31,7 @@ fn history(kind: FollowerKind) -> Vec<TimeLevel> {
 fn main() {
     let mut multigrid = TransientOptions::default().multigrid;
     let mut positional = Vec::new();
+    let mut show_levels = false;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -35,6 +39,7 @@ fn main() {
                 "wd" => multigrid.watchdog_steps = v.parse().expect("count"),
                 "wdx" => multigrid.watchdog_fast_steps = v.parse().expect("count"),
                 "tails" => multigrid.settle_tails = v != "0",
+                "levels" => show_levels = v != "0",
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -54,6 +59,7 @@ fn main() {
         "| follower | N | levels | converged | sub-stepped levels (solves) | Newton steps mean / max | cycles mean / max | max residual | max film error | ms per level |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut level_lines = Vec::new();
     for kind in [FollowerKind::Flat, FollowerKind::Roller] {
         let levels = history(kind);
         for &n in &grids {
@@ -95,6 +101,41 @@ fn main() {
                 max(&|r| r.film_error),
                 1e3 * dt / run.steps.len().max(1) as f64
             );
+            if show_levels {
+                let steps: usize = s.iter().map(|r| r.iterations).sum();
+                let solves: usize = s.iter().map(|r| r.substeps.max(1)).sum();
+                let each: Vec<String> = s
+                    .iter()
+                    .enumerate()
+                    .map(|(i, r)| {
+                        format!(
+                            "{}:{}/{}:{:.1}",
+                            i + 1,
+                            r.iterations,
+                            r.substeps.max(1),
+                            r.p_max / r.p_h
+                        )
+                    })
+                    .collect();
+                // Levels reached in one solve, with and without a spike.
+                let mean_of = |spike: bool| {
+                    let v: Vec<f64> = s
+                        .iter()
+                        .filter(|r| r.substeps <= 1 && (r.p_max > 1.2 * r.p_h) == spike)
+                        .map(|r| r.iterations as f64)
+                        .collect();
+                    (v.iter().sum::<f64>() / v.len().max(1) as f64, v.len())
+                };
+                let ((with, nw), (without, nwo)) = (mean_of(true), mean_of(false));
+                level_lines.push(format!(
+                    "{kind:?}, N = {n}: {steps} Newton steps over {solves} solves ({:.2} a solve); levels of one solve: {with:.2} Newton steps over {nw} levels with P_max > 1.2, {without:.2} over {nwo} without\n{}",
+                    steps as f64 / solves.max(1) as f64,
+                    each.join(" ")
+                ));
+            }
         }
+    }
+    for l in &level_lines {
+        println!("\n{l}");
     }
 }
