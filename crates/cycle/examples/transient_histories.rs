@@ -10,7 +10,8 @@
 //! `reuse=` (the merit below which a Newton step keeps the previous step's preconditioner, 0
 //! for never), `wd=` and `wdx=` (the watchdog's Newton steps, and those it may take past them
 //! while they converge fast) and `tails=0` (no settling of the pressure tails before each
-//! Newton step); `levels=1` prints after the table, for each history and grid, the Newton
+//! Newton step), `track=0` (the grid and the start do not follow an outlet spike,
+//! `ehl::TransientOptions::track_spike`); `levels=1` prints after the table, for each history and grid, the Newton
 //! steps per solve (sub-steps included), the mean Newton steps of the levels solved in one
 //! step with and without an outlet pressure spike (largest pressure above or below 1.2 p_H),
 //! and every level as `index:steps/solves:P_max` (`P_max` the largest pressure over p_H).
@@ -32,6 +33,7 @@ fn main() {
     let mut multigrid = TransientOptions::default().multigrid;
     let mut positional = Vec::new();
     let mut show_levels = false;
+    let mut track_spike = TransientOptions::default().track_spike;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -40,6 +42,7 @@ fn main() {
                 "wdx" => multigrid.watchdog_fast_steps = v.parse().expect("count"),
                 "tails" => multigrid.settle_tails = v != "0",
                 "levels" => show_levels = v != "0",
+                "track" => track_spike = v != "0",
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -65,6 +68,7 @@ fn main() {
         for &n in &grids {
             let mut opts = TransientOptions::default().with_nodes(n);
             opts.multigrid = multigrid;
+            opts.track_spike = track_spike;
             if let Some((xa, xb)) = domain {
                 opts = opts.with_domain(xa, xb);
             }

@@ -8,7 +8,7 @@
 //! paper's flat-follower event (φ = 55°…75°, 0.5° steps, 257 nodes, flooded domains) against a
 //! run on 1025 nodes with the same steps: the estimate bounds the measured difference of the
 //! minimum and central films at ≥ 90 % of the angles (measured: all 82), and its median
-//! ratio to it is in [1.5, 12] (measured 7.0: the films converge faster than second order
+//! ratio to it is in [1.5, 12] (measured 6.95: the films converge faster than second order
 //! there, so the estimate is conservative; an estimate, not a bound).
 
 use cycle::{CycleOptions, run_history};
@@ -59,6 +59,9 @@ fn the_estimate_bounds_the_error_against_a_finer_grid() {
     }
     ratios.sort_by(f64::total_cmp);
     let median = ratios[ratios.len() / 2];
+    eprintln!(
+        "the estimate bounds the error at {bounded} of {total} films; median estimate / error {median:.2}"
+    );
     assert!(
         bounded as f64 >= 0.9 * total as f64,
         "the estimate bounds the error at {bounded} of {total} films"

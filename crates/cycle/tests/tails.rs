@@ -2,17 +2,11 @@
 //! (`ehl::multigrid::MultigridOptions::settle_tails`): on the paper's flat-follower history,
 //! settling them cuts the Newton steps without moving the films.
 
-use cycle::{CycleOptions, angle_grid};
-use ehl::{Lubricant, TimeLevel, TransientOptions};
-use valvetrain::{FollowerKind, ValveTrain};
+mod common;
 
-fn history(kind: FollowerKind) -> Vec<TimeLevel> {
-    let train = ValveTrain::paper(kind);
-    let opts = CycleOptions::default();
-    let grid = angle_grid(&train, opts.step_deg).expect("grid");
-    let h = train.contact_history(opts.rpm, &grid).expect("history");
-    cycle::time_levels(&h).0
-}
+use common::history;
+use ehl::{Lubricant, TimeLevel, TransientOptions};
+use valvetrain::FollowerKind;
 
 /// Newton steps summed over the levels, and the minimum films.
 fn run(levels: &[TimeLevel], settle: bool) -> (usize, Vec<f64>) {

@@ -36,7 +36,10 @@
 //! [`START_FLOOR`] of the previous level's pressure, so that the start's pressurised zone is
 //! not narrower than the previous level's), with `H₀` chosen so that the central film is the
 //! extrapolated central film; the first step after the start
-//! uses the previous level alone. From there [`Solver::Multigrid`] (default) takes
+//! uses the previous level alone. Where the two previous levels hold an outlet pressure spike
+//! on a flooded grid that resolves it, the grid is moved by under a spacing so that the spike
+//! keeps its place between the nodes, and next to the spike the start is the previous
+//! pressure moved with it (`transient/spike.rs`, [`TransientOptions::track_spike`]). From there [`Solver::Multigrid`] (default) takes
 //! Newton–multigrid steps ([`crate::multigrid`]) on the finest grid if the start's merit is
 //! below [`WARM_START_MERIT`] ([`FINE_GRID_WARM_START_MERIT`] on grids finer than
 //! [`WARM_START_MAX_NODES`]; with a full-multigrid pass from the start if they have not
@@ -52,6 +55,8 @@
 //!
 //! Start-up: from the steady solution at the first level (needs u_e ≠ 0), or from rest with a
 //! given film constant h₀ (undeformed gap, zero pressure) for pure squeeze.
+
+mod spike;
 
 use crate::contact::LineContact;
 use crate::derived::{FilmSummary, summarize};
@@ -240,6 +245,11 @@ pub struct TransientOptions {
     pub max_substep_change: f64,
     /// Start-up.
     pub start: Start,
+    /// Whether the grid and the start of a level follow an outlet pressure spike of the two
+    /// levels before it, on a flooded domain whose spacing resolves it (the module
+    /// `transient/spike.rs`: the grid moved by under a spacing so that the spike keeps its
+    /// place between the nodes, the start next to it moved with the spike).
+    pub track_spike: bool,
     /// Levels whose full profiles are kept (indices); `keep_all_profiles` keeps every level.
     pub profiles_at: Vec<usize>,
     /// Keep the profiles of every level.
@@ -265,6 +275,7 @@ impl Default for TransientOptions {
             multigrid: MultigridOptions::transient(),
             max_substep_change: 0.1,
             start: Start::Steady,
+            track_spike: true,
             profiles_at: Vec::new(),
             keep_all_profiles: false,
             roughness: None,
@@ -438,6 +449,8 @@ struct History {
     b: f64,
     p_h: f64,
     t: f64,
+    /// Mean entrainment speed u_e (m/s).
+    u_e: f64,
 }
 
 /// The deflection of a past level's pressure beyond that level's grid: on its own spacing,
@@ -1200,6 +1213,9 @@ impl Stepper<'_> {
             r / b,
             growth > GROWTH_PER_STEP,
         );
+        // An outlet spike of the two levels before: the predicted position and the previous
+        // one (m), the grid moved so that the spike keeps its place between the nodes.
+        let spike = self.follow_spike(lvl, dt, b);
         self.x.copy_from_slice(self.solver.level().x);
         for (xp, xi) in self.x_phys.iter_mut().zip(&self.x) {
             *xp = xi * b;
@@ -1228,6 +1244,22 @@ impl Stepper<'_> {
             extrapolate_start(&mut self.p_phys, &self.p_old_buf, w);
             hc_guess = (1.0 + w) * hc_guess - w * prev_central_film(older, b, r);
         }
+        if let Some((s_new, s_prev)) = spike {
+            // Next to the spike, the previous pressure moved with it.
+            let prev = &self.hist[n_h - 1];
+            let pdx = prev.x[1] - prev.x[0];
+            let dx = self.x_phys[1] - self.x_phys[0];
+            let n = self.x_phys.len();
+            for (i, (o, &xp)) in self.p_phys.iter_mut().zip(&self.x_phys).enumerate() {
+                if i == 0 || i + 1 == n || (xp - s_new).abs() > spike::WINDOW as f64 * dx {
+                    continue;
+                }
+                let at = (xp - (s_new - s_prev) - prev.x[0]) / pdx;
+                if at >= 0.0 && at <= (prev.x.len() - 1) as f64 {
+                    *o = crate::problem::interp_at_index(&prev.p, at).max(0.0) / p_h;
+                }
+            }
+        }
         carry_the_load(&self.x, &mut self.p_phys);
         self.solver
             .set_state_central_film(&self.p_phys, hc_guess, &sc.c, &self.rheo);
@@ -1237,6 +1269,43 @@ impl Stepper<'_> {
             .and_then(|i| self.check_film().map(|_| i))
             .map_err(|e| self.unresolved(e, lvl, hc_guess.max(h_prev).max(h_steady)))?;
         Ok((info, sc))
+    }
+
+    /// Where the two levels before this one hold an outlet spike and the grid resolves it
+    /// (the module `spike`): moves the grid (just placed for the level) towards −x by under a
+    /// spacing so that the spike's predicted position falls where the last one fell between
+    /// the nodes, and returns that position and the last one (m). `dt` is the level's time
+    /// step and `b` its half-width (m).
+    fn follow_spike(&mut self, lvl: &TimeLevel, dt: f64, b: f64) -> Option<(f64, f64)> {
+        let n_h = self.hist.len();
+        if !self.opts.track_spike
+            || self.opts.domain != TransientDomain::Flooded
+            || n_h < 2
+            || lvl.u_e == 0.0
+        {
+            return None;
+        }
+        let (prev, older) = (&self.hist[n_h - 1], &self.hist[n_h - 2]);
+        let same_way =
+            prev.u_e.signum() == lvl.u_e.signum() && older.u_e.signum() == lvl.u_e.signum();
+        let x = self.solver.level().x;
+        let dx = x[1] - x[0];
+        if !same_way || dx > spike::MAX_SPACING {
+            return None;
+        }
+        let s1 = spike::position(&prev.x, &prev.p, prev.p_h)?;
+        let s0 = spike::position(&older.x, &older.p, older.p_h)?;
+        let pdx = prev.x[1] - prev.x[0];
+        if (s1 - s0).abs() > spike::MAX_MOVE * pdx {
+            return None;
+        }
+        let w = dt / (prev.t - older.t);
+        let s = s1 + w * (s1 - s0);
+        let phase = spike::phase(prev.x[0], pdx, s1);
+        let shift = spike::grid_shift(x[0] * b, dx * b, s, phase) * dx;
+        let (xa, xb) = (x[0] - shift, x[x.len() - 1] - shift);
+        self.solver.set_domain(xa, xb);
+        Some((s, s1))
     }
 
     /// A failure on a grid that does not resolve the contact (estimated central film
@@ -1309,6 +1378,7 @@ impl Stepper<'_> {
         hnew.b = b;
         hnew.p_h = sc.p_h_pa;
         hnew.t = lvl.t;
+        hnew.u_e = lvl.u_e;
         self.hist.push(hnew);
     }
 }
@@ -1673,6 +1743,7 @@ mod tests {
             b,
             p_h,
             t: 0.0,
+            u_e: 1.0,
         }
     }
 
