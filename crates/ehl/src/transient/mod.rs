@@ -1286,8 +1286,8 @@ impl Stepper<'_> {
             return None;
         }
         let (prev, older) = (&self.hist[n_h - 1], &self.hist[n_h - 2]);
-        let same_way =
-            prev.u_e.signum() == lvl.u_e.signum() && older.u_e.signum() == lvl.u_e.signum();
+        // Entrainment in one direction over the three levels (not zero at any of them).
+        let same_way = prev.u_e * lvl.u_e > 0.0 && older.u_e * lvl.u_e > 0.0;
         let x = self.solver.level().x;
         let dx = x[1] - x[0];
         if !same_way || dx > spike::MAX_SPACING {
