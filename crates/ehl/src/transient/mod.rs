@@ -39,9 +39,10 @@
 //! uses the previous level alone. Where the two previous levels hold an outlet pressure spike
 //! on a flooded grid that resolves it, the grid is moved by under a spacing so that the spike
 //! keeps its place between the nodes, and next to the spike the start is the previous
-//! pressure moved with it (`transient/spike.rs`, [`TransientOptions::track_spike`]). From there [`Solver::Multigrid`] (default) takes
-//! Newton–multigrid steps ([`crate::multigrid`]) on the finest grid if the start's merit is
-//! below [`WARM_START_MERIT`] ([`FINE_GRID_WARM_START_MERIT`] on grids finer than
+//! pressure moved with it (`transient/spike.rs`, [`TransientOptions::track_spike`]). From
+//! there [`Solver::Multigrid`] (default) takes Newton–multigrid steps ([`crate::multigrid`])
+//! on the finest grid if the start's merit is below [`WARM_START_MERIT`]
+//! ([`FINE_GRID_WARM_START_MERIT`] on grids finer than
 //! [`WARM_START_MAX_NODES`]; with a full-multigrid pass from the start if they have not
 //! converged after [`FINEST_ONLY_STEPS`]), and a full-multigrid pass from the start injected
 //! to the coarser grids otherwise; [`Solver::Newton`] takes dense Newton steps
