@@ -1248,16 +1248,14 @@ impl Stepper<'_> {
         if let Some((s_new, s_prev)) = spike {
             // Next to the spike, the previous pressure moved with it.
             let prev = &self.hist[n_h - 1];
-            let pdx = prev.x[1] - prev.x[0];
             let dx = self.x_phys[1] - self.x_phys[0];
             let n = self.x_phys.len();
             for (i, (o, &xp)) in self.p_phys.iter_mut().zip(&self.x_phys).enumerate() {
                 if i == 0 || i + 1 == n || (xp - s_new).abs() > spike::WINDOW as f64 * dx {
                     continue;
                 }
-                let at = (xp - (s_new - s_prev) - prev.x[0]) / pdx;
-                if at >= 0.0 && at <= (prev.x.len() - 1) as f64 {
-                    *o = crate::problem::interp_at_index(&prev.p, at).max(0.0) / p_h;
+                if let Some(p) = pressure_at(&prev.x, &prev.p, xp - (s_new - s_prev)) {
+                    *o = p / p_h;
                 }
             }
         }
@@ -1463,6 +1461,13 @@ impl TractionWork {
     }
 }
 
+/// The pressure (Pa, not below zero) of a level with nodes `x` (m, uniform) and pressure `p`
+/// (Pa) at the point `at` (m), interpolated between the nodes; `None` outside its grid.
+fn pressure_at(x: &[f64], p: &[f64], at: f64) -> Option<f64> {
+    let s = (at - x[0]) / (x[1] - x[0]);
+    (s >= 0.0 && s <= (x.len() - 1) as f64).then(|| crate::problem::interp_at_index(p, s).max(0.0))
+}
+
 /// Warm start: the previous level's physical pressure (`prev_x`, `prev_p` in m, Pa) on the
 /// current dimensionless grid `x` (half-width `b`, pressure scale `p_h`), zero outside the old
 /// grid and at the ends. With no pressure to start from (a start from rest) a Hertzian
@@ -1475,14 +1480,8 @@ fn warm_start_pressure(
     prev_p: &[f64],
     out: &mut [f64],
 ) {
-    let pdx = prev_x[1] - prev_x[0];
     for (o, xi) in out.iter_mut().zip(x) {
-        let s = (xi * b - prev_x[0]) / pdx;
-        *o = if s >= 0.0 && s <= (prev_x.len() - 1) as f64 {
-            crate::problem::interp_at_index(prev_p, s).max(0.0) / p_h
-        } else {
-            0.0
-        };
+        *o = pressure_at(prev_x, prev_p, xi * b).map_or(0.0, |p| p / p_h);
     }
     let last = out.len() - 1;
     out[0] = 0.0;

@@ -77,8 +77,7 @@ pub fn position(x: &[f64], p: &[f64], p_h: f64) -> Option<f64> {
 /// towards −x after which `s` falls at the fraction `phase` (`0 ≤ phase < 1`) of a spacing
 /// past a node: `((s − (x0 − δ dx))/dx) mod 1 = phase`.
 pub fn grid_shift(x0: f64, dx: f64, s: f64, phase: f64) -> f64 {
-    let now = ((s - x0) / dx).rem_euclid(1.0);
-    (phase - now).rem_euclid(1.0)
+    (phase - self::phase(x0, dx, s)).rem_euclid(1.0)
 }
 
 /// The fraction of a spacing past a node at which `s` falls on a grid whose first node is
