@@ -58,6 +58,14 @@ impl<const W: usize> BandLu<W> {
         self.a[r * Self::WIDTH + c + W - r] = v;
     }
 
+    /// Row `r`'s entries in columns `r − W ..= r + W` (before factoring: the matrix; the
+    /// caller keeps to columns inside the matrix).
+    #[inline]
+    pub fn row_mut(&mut self, r: usize) -> &mut [f64] {
+        let o = r * Self::WIDTH;
+        &mut self.a[o..o + 2 * W + 1]
+    }
+
     /// Entry `(r, c)` as stored (before factoring: the matrix).
     #[cfg(test)]
     pub fn get(&self, r: usize, c: usize) -> f64 {

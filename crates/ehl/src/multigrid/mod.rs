@@ -364,6 +364,11 @@ pub(crate) struct Hierarchy {
     /// The measure ([`Level::measure`]) of the state the last line search accepted as a
     /// trial, while that state stands.
     trial_measure: Option<(f64, f64)>,
+    /// The residuals `r_i` and term sizes `s_i` of the state the last line search accepted
+    /// ([`Level::measure_with`]: `s_i` NaN where the measure does not count the node), and the
+    /// grid and the generation of its fields they belong to: the next Newton system of that
+    /// state takes them instead of evaluating them again.
+    accepted: Accepted,
     /// The coarsest grid of the linear solves ([`coarsest_linear_level`]).
     coarsest: usize,
     /// The grid whose Newton steps the coarse operators, smoothers and dense factors were
@@ -433,6 +438,26 @@ fn forcing_term(linear_tolerance: f64, tolerance: f64, merit: f64) -> f64 {
     }
 }
 
+/// What the line search measured at the state it accepted ([`Hierarchy::line_search`]).
+struct Accepted {
+    /// The residuals `r_i` (interior nodes).
+    residual: Vec<f64>,
+    /// The term sizes `s_i` where the measure counts node `i`, NaN elsewhere.
+    scale: Vec<f64>,
+    /// The grid and the generation of its fields ([`Level::generation`]) they were taken at.
+    of: Option<(usize, u64)>,
+}
+
+impl Accepted {
+    fn new(nodes: usize) -> Self {
+        Self {
+            residual: vec![0.0; nodes],
+            scale: vec![0.0; nodes],
+            of: None,
+        }
+    }
+}
+
 /// The least load, as a fraction of the target, of a state a step may lead to.
 const LEAST_LOAD: f64 = 0.1;
 
@@ -498,6 +523,7 @@ impl Hierarchy {
             p_start: vec![0.0; nodes],
             last_step: (0.0, false),
             trial_measure: None,
+            accepted: Accepted::new(nodes),
             coarsest,
             precond: None,
         })
@@ -589,8 +615,7 @@ impl Hierarchy {
         l.p.copy_from_slice(p);
         l.h0 = 0.0;
         l.update(c, fluid);
-        l.h0 = h_central - l.central_film();
-        l.update(c, fluid);
+        l.set_h0(h_central - l.central_film(), c, fluid);
     }
 
     fn reset_work(&mut self) {
@@ -847,6 +872,7 @@ impl Hierarchy {
         let cp = opts.cycle_params();
         let mut out = Outcome::default();
         self.precond = None;
+        self.accepted.of = None;
         let mut films = film_triple(&self.levels[k]);
         let mut prev_change: Option<f64> = None;
         let (r, l) = self.levels[k].measure(c);
@@ -1049,12 +1075,21 @@ impl Hierarchy {
         self.rhs[n - 1] = 0.0;
         self.weights[0] = 0.0;
         self.weights[n - 1] = 0.0;
+        // The residuals and term sizes the line search measured at this state, where it did.
+        let measured = (self.accepted.of == Some((k, lv.generation()))).then_some(&self.accepted);
         for (i, h) in held.iter().enumerate().take(n - 1).skip(1) {
             (self.rhs[i], self.weights[i]) = if *h {
                 (0.0, 0.0)
             } else {
-                let s = lv.term_scale(i, c).max(1e-300);
-                (lv.residual_at(i, c), 1.0 / (s * active.sqrt()))
+                let (r, s) = match measured {
+                    Some(a) if !a.scale[i].is_nan() => {
+                        debug_assert_eq!(a.residual[i].to_bits(), lv.residual_at(i, c).to_bits());
+                        debug_assert_eq!(a.scale[i].to_bits(), lv.term_scale(i, c).to_bits());
+                        (a.residual[i], a.scale[i])
+                    }
+                    _ => (lv.residual_at(i, c), lv.term_scale(i, c)),
+                };
+                (r, 1.0 / (s.max(1e-300) * active.sqrt()))
             };
         }
         self.rhs[n] = lv.load_target - lv.load();
@@ -1194,7 +1229,12 @@ impl Hierarchy {
     fn set_held(&mut self, k: usize, c: &Coefficients) {
         let lv = &self.levels[k];
         let ll = &mut self.lins[k];
-        ll.lin.set_held(lv, c);
+        if self.accepted.of == Some((k, lv.generation())) {
+            ll.lin.set_held_with(lv, &self.accepted.residual);
+            debug_assert!((0..lv.n).all(|i| ll.lin.held[i] == lv.is_held(i, c)));
+        } else {
+            ll.lin.set_held(lv, c);
+        }
     }
 
     /// `opts.nonlinear_sweeps` sweeps of the banded relaxation of grid `k`, each relinearised
@@ -1283,9 +1323,13 @@ impl Hierarchy {
         };
         // The merit of a trial and its measure ([`Level::measure`]) from one evaluation of
         // the residuals: the same sums, in the same order, as the two computed apart.
-        let phi_and_measure = |lv: &Level| -> (f64, (f64, f64)) {
+        let accepted = &mut self.accepted;
+        accepted.of = None;
+        let mut phi_and_measure = |lv: &Level| -> (f64, (f64, f64)) {
             let mut s = 0.0;
-            let measure = lv.measure_with(c, |i, r| {
+            let measure = lv.measure_with(c, |i, r, scale| {
+                accepted.residual[i] = r;
+                accepted.scale[i] = scale;
                 let w = weights[i];
                 if w > 0.0 {
                     let q = w * r;
@@ -1329,6 +1373,7 @@ impl Hierarchy {
                 if phi_t <= phi0 * (1.0 - 1e-4 * t) || Level::merit_of(r, l) < 0.1 * tolerance {
                     self.last_step = (t, false);
                     self.trial_measure = Some((r, l));
+                    self.accepted.of = Some((k, lv.generation()));
                     return true;
                 }
             }

@@ -133,6 +133,32 @@ impl Smoother {
                     }
                 }
             }
+            // A row whose band and distributive neighbours are all free interior columns
+            // inside the window: its entries go to the band as they are.
+            if i > w + 1
+                && i + w + 1 < n - 1
+                && r >= lo + w
+                && r + w < hi
+                && !self.held[i - w - 1..=i + w + 1].contains(&true)
+            {
+                let jd = &self.jd[i - w..=i + w];
+                let row = self.band.row_mut(r - lo);
+                let mut any = false;
+                for (k, (v, jd)) in row.iter_mut().zip(jd).enumerate() {
+                    let k = k + 1;
+                    *v = if *jd {
+                        jrow[k] - 0.5 * (jrow[k - 1] + jrow[k + 1])
+                    } else {
+                        jrow[k]
+                    };
+                    any |= *v != 0.0;
+                }
+                if !any {
+                    self.held[i] = true;
+                    self.band.set(r - lo, r - lo, 1.0);
+                }
+                continue;
+            }
             // Zero on held columns and outside the interior (column `j = i + k − w − 1`).
             for (k, jv) in jrow.iter_mut().enumerate() {
                 let j = (i + k).wrapping_sub(w + 1);

@@ -69,14 +69,28 @@ impl Linearisation {
         }
     }
 
+    /// [`Self::set_held`] from the residuals `r_i` of the state as it stands (interior nodes;
+    /// the ends are held).
+    pub fn set_held_with(&mut self, lv: &Level, residual: &[f64]) {
+        let n = lv.n;
+        self.held[0] = true;
+        self.held[n - 1] = true;
+        let interior = self.held[1..n - 1].iter_mut().zip(&lv.p[1..n - 1]);
+        for ((h, p), r) in interior.zip(&residual[1..n - 1]) {
+            *h = *p <= 0.0 && *r >= 0.0;
+        }
+    }
+
     /// The row coefficients at the current state of `lv` (its fields up to date) for the
     /// current held set.
     pub fn compute(&mut self, lv: &Level, c: &Coefficients) {
         let n = lv.n;
         let dx = lv.dx;
         let inv2 = 1.0 / (dx * dx);
-        let p = &lv.p;
-        let eps = &lv.eps;
+        // Slices of the grid's length, so that the stencils' indices need no checks.
+        let (p, eps, eps_p, eps_h) = (&lv.p[..n], &lv.eps[..n], &lv.eps_p[..n], &lv.eps_h[..n]);
+        let (d_rho, h, rho) = (&lv.d_rho[..n], &lv.h[..n], &lv.rho[..n]);
+        let (gs, locs, held) = (&mut self.g[..n], &mut self.loc[..n], &self.held[..n]);
         self.rough = c.asperity.is_some();
         if self.rough {
             for (i, (a, s)) in self.load_h.iter_mut().zip(&lv.pa_h).enumerate() {
@@ -84,14 +98,14 @@ impl Linearisation {
                 *a = dx * wt * s;
             }
         }
-        self.g[0] = [0.0; 5];
-        self.loc[0] = [0.0; 5];
-        self.g[n - 1] = [0.0; 5];
-        self.loc[n - 1] = [0.0; 5];
+        gs[0] = [0.0; 5];
+        locs[0] = [0.0; 5];
+        gs[n - 1] = [0.0; 5];
+        locs[n - 1] = [0.0; 5];
         for i in 1..n - 1 {
             let mut g = [0.0; 5];
             let mut loc = [0.0; 5];
-            if !self.held[i] {
+            if !held[i] {
                 let ep = 0.5 * (eps[i] + eps[i + 1]);
                 let em = 0.5 * (eps[i] + eps[i - 1]);
                 // Coefficients of ∂ε_{i−1}, ∂ε_i, ∂ε_{i+1} in the Poiseuille derivative.
@@ -105,8 +119,8 @@ impl Linearisation {
                 loc[3] += ep * inv2;
                 for (o, cek) in ce.iter().enumerate() {
                     let m = i + o - 1;
-                    loc[o + 1] += cek * lv.eps_p[m];
-                    g[o + 1] += cek * lv.eps_h[m];
+                    loc[o + 1] += cek * eps_p[m];
+                    g[o + 1] += cek * eps_h[m];
                 }
                 if c.u != 0.0 {
                     let (w, dir) = upwind_weights(i, n, c.u, c.wedge);
@@ -116,18 +130,18 @@ impl Linearisation {
                             let off = -dir * k as isize;
                             let m = (i as isize + off) as usize;
                             let slot = (off + 2) as usize;
-                            loc[slot] += coef * wk * lv.d_rho[m] * lv.h[m];
-                            g[slot] += coef * wk * lv.rho[m];
+                            loc[slot] += coef * wk * d_rho[m] * h[m];
+                            g[slot] += coef * wk * rho[m];
                         }
                     }
                 }
                 if c.squeeze != 0.0 {
-                    loc[2] -= c.squeeze * lv.d_rho[i] * lv.h[i];
-                    g[2] -= c.squeeze * lv.rho[i];
+                    loc[2] -= c.squeeze * d_rho[i] * h[i];
+                    g[2] -= c.squeeze * rho[i];
                 }
             }
-            self.g[i] = g;
-            self.loc[i] = loc;
+            gs[i] = g;
+            locs[i] = loc;
         }
     }
 
@@ -178,18 +192,23 @@ impl Linearisation {
                 out[i] = if self.held[i] { v[i] } else { edge(i) };
             }
         }
-        for i in 2..n.saturating_sub(2) {
-            out[i] = if self.held[i] {
-                v[i]
-            } else {
-                let (loc, g) = (&self.loc[i], &self.g[i]);
-                let (vw, dw) = (&v[i - 2..i + 3], &self.dh[i - 2..i + 3]);
-                let mut s = 0.0;
-                for o in 0..5 {
-                    s += loc[o] * vw[o] + g[o] * dw[o];
-                }
-                s
-            };
+        if n >= 5 {
+            let rows = self.loc[2..n - 2]
+                .iter()
+                .zip(&self.g[2..n - 2])
+                .zip(&self.held[2..n - 2])
+                .zip(v.windows(5).zip(self.dh.windows(5)));
+            for (o, (((loc, g), held), (vw, dw))) in out[2..n - 2].iter_mut().zip(rows) {
+                *o = if *held {
+                    vw[2]
+                } else {
+                    let mut s = 0.0;
+                    for k in 0..5 {
+                        s += loc[k] * vw[k] + g[k] * dw[k];
+                    }
+                    s
+                };
+            }
         }
         let mut load = lv.dx * v.iter().sum::<f64>();
         if self.rough {

@@ -93,6 +93,11 @@ pub(crate) struct Level {
     pub pa: Vec<f64>,
     /// `dP_a/dH`.
     pub pa_h: Vec<f64>,
+    /// Whether `pa` and `pa_h` were last filled for rough surfaces (otherwise they are zero).
+    rough: bool,
+    /// Counts the recomputations of the fields ([`Self::update_fluid`]) and moves of the
+    /// grid: a value computed from the fields stands while it does not change.
+    generation: u64,
     /// Film correction `H^c` (zero except on multigrid coarse grids).
     pub hcorr: Vec<f64>,
     /// Load target g.
@@ -124,6 +129,8 @@ impl Level {
             d: z(),
             pa: z(),
             pa_h: z(),
+            rough: false,
+            generation: 0,
             f: z(),
             hcorr: z(),
             load_target: std::f64::consts::FRAC_PI_2,
@@ -135,6 +142,7 @@ impl Level {
     /// Moves the grid to `[xa, xb]` (the same nodes; the fields are recomputed by the next
     /// update).
     pub fn set_domain(&mut self, xa: f64, xb: f64) {
+        self.generation += 1;
         self.dx = (xb - xa) / (self.n - 1) as f64;
         for (i, x) in self.x.iter_mut().enumerate() {
             *x = xa + i as f64 * self.dx;
@@ -185,9 +193,23 @@ impl Level {
         self.update_fluid(c, fluid);
     }
 
+    /// Sets `H₀` and recomputes the film and the fluid fields with the deflection as it stands
+    /// (the fields must be current for the pressure, which this leaves alone: the result is
+    /// that of [`Self::update`] without its deflection product).
+    pub fn set_h0(&mut self, h0: f64, c: &Coefficients, fluid: &dyn Fluid) {
+        self.h0 = h0;
+        let d = c.elastic.then_some(&self.d[..]);
+        reynolds::film(&self.x, self.h0, c.curvature, d, &mut self.h);
+        for (h, a) in self.h.iter_mut().zip(&self.hcorr) {
+            *h += a;
+        }
+        self.update_fluid(c, fluid);
+    }
+
     /// Recomputes the fluid fields (ρ̄, η̄, ε and their derivatives) from `P` and `H` as they
     /// stand.
     pub fn update_fluid(&mut self, c: &Coefficients, fluid: &dyn Fluid) {
+        self.generation += 1;
         if let Some(gt) = c.asperity.as_ref() {
             let to_p = 1.0 / c.p_h;
             for i in 0..self.n {
@@ -195,9 +217,11 @@ impl Level {
                 self.pa[i] = pa * to_p;
                 self.pa_h[i] = slope * c.film_scale * to_p;
             }
-        } else {
+            self.rough = true;
+        } else if self.rough {
             self.pa.fill(0.0);
             self.pa_h.fill(0.0);
+            self.rough = false;
         }
         match fluid.as_rheology() {
             Some(r) => self.fill_fluid(c, r),
@@ -233,6 +257,12 @@ impl Level {
                 (0.0, 0.0, 0.0)
             };
         }
+    }
+
+    /// The generation of the fields: it changes whenever they are recomputed or the grid
+    /// moves, so that a quantity computed from them and tagged with it is known to stand.
+    pub fn generation(&self) -> u64 {
+        self.generation
     }
 
     /// `L_i(P)` at interior node `i`.
@@ -279,21 +309,31 @@ impl Level {
     /// decided, counts as much as a long inlet whose Poiseuille terms are many orders of
     /// magnitude larger. Newton and the multigrid stop on this same measure.
     pub fn measure(&self, c: &Coefficients) -> (f64, f64) {
-        self.measure_with(c, |_, _| {})
+        self.measure_with(c, |_, _, _| {})
     }
 
-    /// [`Self::measure`], handing each interior node's residual `r_i` to `each(i, r_i)` on the
-    /// way (one evaluation of the residuals for the measure and another sum over them).
+    /// [`Self::measure`], handing each interior node's residual `r_i` and the size of its
+    /// terms `s_i` ([`Self::term_scale`]) to `each(i, r_i, s_i)` on the way (one evaluation of
+    /// the residuals for the measure and another sum over them). `s_i` is evaluated only at
+    /// the nodes the measure counts (the nodes that are not held, [`Self::is_held`]) and is NaN
+    /// at the others.
     #[inline]
-    pub fn measure_with(&self, c: &Coefficients, mut each: impl FnMut(usize, f64)) -> (f64, f64) {
+    pub fn measure_with(
+        &self,
+        c: &Coefficients,
+        mut each: impl FnMut(usize, f64, f64),
+    ) -> (f64, f64) {
         let (mut rr, mut count) = (0.0, 0usize);
         for i in 1..self.n - 1 {
             let r = self.residual_at(i, c);
-            each(i, r);
             if self.p[i] > 0.0 || r < 0.0 {
-                let q = r / self.term_scale(i, c).max(1e-300);
+                let s = self.term_scale(i, c);
+                each(i, r, s);
+                let q = r / s.max(1e-300);
                 rr += q * q;
                 count += 1;
+            } else {
+                each(i, r, f64::NAN);
             }
         }
         let rel = if count > 0 {
@@ -333,7 +373,7 @@ impl Level {
     /// The asperities' load `Δ Σ' P_a` (trapezoidal weights, zero for smooth surfaces).
     pub fn asperity_load(&self) -> f64 {
         let n = self.n;
-        if self.pa.iter().all(|&v| v == 0.0) {
+        if !self.rough || self.pa.iter().all(|&v| v == 0.0) {
             return 0.0;
         }
         let s: f64 = self.pa.iter().sum::<f64>() - 0.5 * (self.pa[0] + self.pa[n - 1]);
