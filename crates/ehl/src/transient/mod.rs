@@ -470,15 +470,19 @@ struct FarField {
 }
 
 impl FarField {
-    /// Room for an extended grid of `cap` nodes.
-    fn new(cap: usize) -> Self {
-        // Lengths cap/2 · (1 + 1/16, 1 + 1/8, 1 + 1/4, 1 + 1/2, 2).
-        let half = cap / 2;
+    /// Room for the grid of `n` nodes extended to `cap ≥ n` nodes: products of lengths
+    /// `n · (1 + 1/16, 1 + 1/8, 1 + 1/4, 1 + 1/2)`, then doubling up to `cap`.
+    fn new(n: usize, cap: usize) -> Self {
         let mut lengths: Vec<usize> = [16, 8, 4, 2]
             .iter()
-            .map(|d| half + half / d)
+            .map(|d| n + n / d)
             .filter(|&l| l >= 1 && l < cap)
             .collect();
+        let mut l = 2 * n;
+        while l < cap {
+            lengths.push(l);
+            l *= 2;
+        }
         lengths.push(cap);
         lengths.dedup();
         Self {
@@ -547,7 +551,12 @@ impl History {
             let s = (x - x0) / dx;
             let parabola = self.h0 + x * x / (2.0 * self.radius);
             *o = if s >= 0.0 && s <= (n - 1) as f64 {
-                lagrange4(&self.rho, s) * (parabola + lagrange4(&self.v, s))
+                if n >= 4 {
+                    let st = Lagrange4::at(n, s);
+                    st.apply(&self.rho) * (parabola + st.apply(&self.v))
+                } else {
+                    lagrange4(&self.rho, s) * (parabola + lagrange4(&self.v, s))
+                }
             } else {
                 parabola + lagrange4(&far.v[..m], s - k_lo as f64)
             };
@@ -601,19 +610,43 @@ fn lagrange4(v: &[f64], s: f64) -> f64 {
     if n < 4 {
         return crate::problem::interp_at_index(v, s);
     }
-    let i0 = (s.floor() as isize - 1).clamp(0, n as isize - 4) as usize;
-    let t = s - i0 as f64;
-    let mut acc = 0.0;
-    for a in 0..4 {
-        let mut w = 1.0;
-        for b in 0..4 {
-            if a != b {
-                w *= (t - b as f64) / (a as f64 - b as f64);
+    Lagrange4::at(n, s).apply(v)
+}
+
+/// The stencil of [`lagrange4`] at one point of a grid of at least 4 samples: the first
+/// sample and the four weights, so that several functions on the same grid are interpolated
+/// at the point with one set of weights.
+struct Lagrange4 {
+    i0: usize,
+    w: [f64; 4],
+}
+
+impl Lagrange4 {
+    /// The stencil at fractional index `s` of a grid of `n ≥ 4` samples.
+    #[inline]
+    fn at(n: usize, s: f64) -> Self {
+        let i0 = (s.floor() as isize - 1).clamp(0, n as isize - 4) as usize;
+        let t = s - i0 as f64;
+        let mut w = [1.0; 4];
+        for (a, wa) in w.iter_mut().enumerate() {
+            for b in 0..4 {
+                if a != b {
+                    *wa *= (t - b as f64) / (a as f64 - b as f64);
+                }
             }
         }
-        acc += w * v[i0 + a];
+        Self { i0, w }
     }
-    acc
+
+    /// The interpolated value of the samples `v`.
+    #[inline]
+    fn apply(&self, v: &[f64]) -> f64 {
+        let mut acc = 0.0;
+        for (a, wa) in self.w.iter().enumerate() {
+            acc += wa * v[self.i0 + a];
+        }
+        acc
+    }
 }
 
 fn validate(levels: &[TimeLevel], e_prime: f64) -> Result<(), EhlError> {
@@ -912,7 +945,7 @@ pub fn solve_transient_observed(
         x: vec![0.0; opts.nodes],
         x_phys: vec![0.0; opts.nodes],
         rho_h: vec![0.0; opts.nodes],
-        far: FarField::new(FAR_FIELD_NODES * opts.nodes),
+        far: FarField::new(opts.nodes, FAR_FIELD_NODES * opts.nodes),
         u_ref,
         e_prime,
         lubricant,
@@ -1050,8 +1083,10 @@ fn interpolate(a: &TimeLevel, b: &TimeLevel, s: f64) -> TimeLevel {
 }
 
 /// The extended grid of [`FarField`] holds up to this many times the grid's nodes (a domain
-/// that grows more from one level to the next takes the direct sum).
-const FAR_FIELD_NODES: usize = 2;
+/// that grows more from one level to the next takes the direct sum, O(N) a point). On the
+/// paper's histories at 1025 nodes the first levels after the steady start and a few
+/// levels where the contact shrinks fast reach 2.4–4.2 times the previous grid's width.
+const FAR_FIELD_NODES: usize = 8;
 
 /// The transient driver's state between levels: the solver, the last two levels' physical
 /// state and the buffers of the time derivative and the warm start.
@@ -1751,14 +1786,15 @@ mod tests {
     /// against the direct sum over the old nodes at each point (`docs/formulation.md` §10,
     /// the remap of the time derivative), inside identical, outside to 1e-7 of the largest
     /// `ρ̄h` (measured 8.4e-9: the cubic interpolation of the far field between the nodes);
-    /// and the direct sum where the extension does not fit.
+    /// and the direct sum where the extension does not fit; on a grid almost four times as
+    /// wide, the doubled products of a far field of 8 × 129 nodes to the same 1e-7.
     #[test]
     fn far_field_by_fft_matches_the_direct_sum() {
         let hist = hertzian_history(129);
         let b = hist.b;
         let xp: Vec<f64> = (0..301).map(|i| (-7.0 + i as f64 * 0.035) * b).collect();
         let direct: Vec<f64> = xp.iter().map(|&x| hist.rho_h_at(x)).collect();
-        let mut far = FarField::new(2 * 129);
+        let mut far = FarField::new(129, 2 * 129);
         let mut out = vec![0.0; xp.len()];
         hist.rho_h_on(&xp, &mut far, &mut out);
         let scale = direct.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -1773,8 +1809,26 @@ mod tests {
         eprintln!("largest difference / film: {worst:.1e}");
         assert!(worst < 1e-7, "{worst:.2e}");
         // Too small a far field: the direct sum, exactly.
-        let mut small = FarField::new(130);
+        let mut small = FarField::new(129, 130);
         hist.rho_h_on(&xp, &mut small, &mut out);
         assert_eq!(out, direct);
+        // A grid almost four times as wide (as the first levels after the steady start
+        // reach): the far field of the doubled products (8 × 129 nodes) against the direct sum, where
+        // one of 2 × 129 nodes takes the direct sum.
+        let wide: Vec<f64> = (0..461).map(|i| (-15.0 + i as f64 * 0.05) * b).collect();
+        let direct: Vec<f64> = wide.iter().map(|&x| hist.rho_h_at(x)).collect();
+        let mut out = vec![0.0; wide.len()];
+        hist.rho_h_on(&wide, &mut far, &mut out);
+        assert_eq!(out, direct, "beyond the capacity: the direct sum");
+        let mut far = FarField::new(129, FAR_FIELD_NODES * 129);
+        hist.rho_h_on(&wide, &mut far, &mut out);
+        let scale = direct.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let worst = out
+            .iter()
+            .zip(&direct)
+            .fold(0.0f64, |m, (a, d)| m.max((a - d).abs() / scale));
+        eprintln!("wide grid: largest difference / film: {worst:.1e}");
+        assert!(worst > 0.0, "the far field by FFT, not the direct sum");
+        assert!(worst < 1e-7, "{worst:.2e}");
     }
 }
