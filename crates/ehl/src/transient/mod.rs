@@ -1084,8 +1084,8 @@ fn interpolate(a: &TimeLevel, b: &TimeLevel, s: f64) -> TimeLevel {
 
 /// The extended grid of [`FarField`] holds up to this many times the grid's nodes (a domain
 /// that grows more from one level to the next takes the direct sum, O(N) a point). On the
-/// paper's histories at 1025 nodes the first levels after the steady start and a few
-/// levels where the contact shrinks fast reach 2.4–4.2 times the previous grid's width.
+/// paper's histories at 1025 nodes two remaps after the steady start and three at
+/// t ≈ 5.8 ms reach 2.4–4.2 times the previous grid's width.
 const FAR_FIELD_NODES: usize = 8;
 
 /// The transient driver's state between levels: the solver, the last two levels' physical
