@@ -596,10 +596,7 @@ impl Hierarchy {
 
     /// Sets the finest-grid pressure and H₀ (a warm start) and updates the fields.
     pub fn set_state(&mut self, p: &[f64], h0: f64, c: &Coefficients, fluid: &dyn Fluid) {
-        let l = self.finest_mut();
-        l.p.copy_from_slice(p);
-        l.h0 = h0;
-        l.update(c, fluid);
+        self.finest_mut().set_state(p, h0, c, fluid);
     }
 
     /// Sets the finest-grid pressure and chooses H₀ so that the central film `H(0)` is
@@ -611,11 +608,8 @@ impl Hierarchy {
         c: &Coefficients,
         fluid: &dyn Fluid,
     ) {
-        let l = self.finest_mut();
-        l.p.copy_from_slice(p);
-        l.h0 = 0.0;
-        l.update(c, fluid);
-        l.set_h0(h_central - l.central_film(), c, fluid);
+        self.finest_mut()
+            .set_state_central_film(p, h_central, c, fluid);
     }
 
     fn reset_work(&mut self) {

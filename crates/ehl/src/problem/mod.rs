@@ -193,6 +193,28 @@ impl Level {
         self.update_fluid(c, fluid);
     }
 
+    /// Sets the pressure and `H₀` (a warm start) and updates the fields.
+    pub fn set_state(&mut self, p: &[f64], h0: f64, c: &Coefficients, fluid: &dyn Fluid) {
+        self.p.copy_from_slice(p);
+        self.h0 = h0;
+        self.update(c, fluid);
+    }
+
+    /// Sets the pressure and chooses `H₀` so that the central film `H(0)` is `h_central`, and
+    /// updates the fields (one deflection product).
+    pub fn set_state_central_film(
+        &mut self,
+        p: &[f64],
+        h_central: f64,
+        c: &Coefficients,
+        fluid: &dyn Fluid,
+    ) {
+        self.p.copy_from_slice(p);
+        self.h0 = 0.0;
+        self.update(c, fluid);
+        self.set_h0(h_central - self.central_film(), c, fluid);
+    }
+
     /// Sets `H₀` and recomputes the film and the fluid fields with the deflection as it stands
     /// (the fields must be current for the pressure, which this leaves alone: the result is
     /// that of [`Self::update`] without its deflection product).

@@ -739,26 +739,14 @@ impl LevelSolver {
     fn set_state(&mut self, p: &[f64], h0: f64, c: &Coefficients, fluid: &dyn Fluid) {
         match self {
             LevelSolver::Multigrid(h) => h.set_state(p, h0, c, fluid),
-            LevelSolver::Newton(b) => {
-                let lv = &mut b.0;
-                lv.p.copy_from_slice(p);
-                lv.h0 = h0;
-                lv.update(c, fluid);
-            }
+            LevelSolver::Newton(b) => b.0.set_state(p, h0, c, fluid),
         }
     }
 
     fn set_state_central_film(&mut self, p: &[f64], hc: f64, c: &Coefficients, fluid: &dyn Fluid) {
         match self {
             LevelSolver::Multigrid(h) => h.set_state_central_film(p, hc, c, fluid),
-            LevelSolver::Newton(b) => {
-                let lv = &mut b.0;
-                lv.p.copy_from_slice(p);
-                lv.h0 = 0.0;
-                lv.update(c, fluid);
-                lv.h0 = hc - lv.central_film();
-                lv.update(c, fluid);
-            }
+            LevelSolver::Newton(b) => b.0.set_state_central_film(p, hc, c, fluid),
         }
     }
 
