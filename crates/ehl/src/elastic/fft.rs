@@ -154,6 +154,14 @@ impl Deflection for FftDeflection {
     }
 
     fn apply(&mut self, p: &[f64], dx: f64, out: &mut [f64]) {
+        self.apply_summed(p, dx, out);
+    }
+}
+
+impl FftDeflection {
+    /// [`Deflection::apply`], returning the sum `Σ_j P_j` it forms on the way (a load, to a
+    /// factor Δ, that the caller need not sum again).
+    pub fn apply_summed(&mut self, p: &[f64], dx: f64, out: &mut [f64]) -> f64 {
         assert_eq!(p.len(), self.n);
         assert_eq!(out.len(), self.n);
         let n = self.n;
@@ -196,6 +204,7 @@ impl Deflection for FftDeflection {
             }
             *o = v;
         }
+        sum
     }
 }
 

@@ -133,7 +133,7 @@ impl<const W: usize> BandLu<W> {
         // is the padding they touch). The rows `i … i + W` that step `i` touches are kept in
         // `win` (registers), so that the chain from one step to the next is one product and
         // no store-to-load round trip.
-        const { assert!(2 * W <= WINDOW) };
+        const { assert!(2 * W <= WINDOW && W <= 3) };
         let mut win = [0.0; WINDOW];
         win[..W].copy_from_slice(&x[..W]);
         for (i, (&piv, mult)) in self.piv[..m]
@@ -142,8 +142,14 @@ impl<const W: usize> BandLu<W> {
             .enumerate()
         {
             win[W] = x[i + W];
-            if piv != i {
-                win.swap(0, piv - i);
+            // The exchange with constant indices: a swap at a variable index would keep the
+            // window in memory, and the chain would pass through a store and a load.
+            match piv - i {
+                0 => {}
+                1 => win.swap(0, 1),
+                2 => win.swap(0, 2),
+                3 => win.swap(0, 3),
+                _ => unreachable!("a pivot lies within the band"),
             }
             let xi = win[0];
             x[i] = xi;

@@ -255,22 +255,24 @@ fn smooth(lv: &mut Level, ll: &mut LinearLevel, c: &Coefficients, cp: &CyclePara
     ll.smoother
         .sweep(&ll.res, &mut ll.y, &mut ll.d, cp.omega_gs, cp.omega_ja);
     let q_load = ll.lin.apply(lv, c, &ll.d, 0.0, &mut ll.out);
-    let (mut rq, mut qq) = (0.0, 0.0);
-    for i in 1..n - 1 {
-        let w2 = ll.wt[i] * ll.wt[i];
-        rq += w2 * ll.res[i] * ll.out[i];
-        qq += w2 * ll.out[i] * ll.out[i];
+    // The three sums in one pass (three independent chains), each in the order of the nodes.
+    let (mut rq, mut qq, mut rr) = (0.0, 0.0, 0.0);
+    let rows = ll.wt[1..n - 1]
+        .iter()
+        .zip(&ll.res[1..n - 1])
+        .zip(&ll.out[1..n - 1]);
+    for ((wt, res), out) in rows {
+        let w2 = wt * wt;
+        rq += w2 * res * out;
+        qq += w2 * out * out;
+        let w = wt * res;
+        rr += w * w;
     }
     let wl2 = ll.wt_load * ll.wt_load;
     rq += wl2 * ll.res_load * q_load;
     qq += wl2 * q_load * q_load;
     // The plain sweep (α = 1) unless it would multiply the residual by more than
     // `SWEEP_GROWTH`, the minimising α then.
-    let mut rr = 0.0;
-    for i in 1..n - 1 {
-        let w = ll.wt[i] * ll.res[i];
-        rr += w * w;
-    }
     rr += wl2 * ll.res_load * ll.res_load;
     let after = rr - 2.0 * rq + qq;
     let alpha = if !(qq > 0.0 && (rq / qq).is_finite()) {

@@ -1319,9 +1319,9 @@ impl Hierarchy {
         // the residuals: the same sums, in the same order, as the two computed apart.
         let accepted = &mut self.accepted;
         accepted.of = None;
-        let mut phi_and_measure = |lv: &Level| -> (f64, (f64, f64)) {
+        let mut phi_and_measure = |lv: &Level, load: f64| -> (f64, (f64, f64)) {
             let mut s = 0.0;
-            let measure = lv.measure_with(c, |i, r, scale| {
+            let measure = lv.measure_at_load(c, load, |i, r, scale| {
                 accepted.residual[i] = r;
                 accepted.scale[i] = scale;
                 let w = weights[i];
@@ -1330,7 +1330,7 @@ impl Hierarchy {
                     s += q * q;
                 }
             });
-            let q = wl * (lv.load_target - lv.load());
+            let q = wl * (lv.load_target - load);
             (finite((s + q * q).sqrt()), measure)
         };
         // At the state of the Newton direction its right-hand side holds the residuals.
@@ -1359,11 +1359,12 @@ impl Hierarchy {
             lv.h0 = h0_save + t * self.z[n];
             lv.update(c, fluid);
             let film = lv.min_wet_film();
+            let load = lv.load();
             // A state that carries (almost) no load is not a step: nothing would be left to
             // linearise about.
-            let film_ok = (film > 0.0 || film >= film0) && lv.load() >= LEAST_LOAD * lv.load_target;
+            let film_ok = (film > 0.0 || film >= film0) && load >= LEAST_LOAD * lv.load_target;
             if film_ok {
-                let (phi_t, (r, l)) = phi_and_measure(lv);
+                let (phi_t, (r, l)) = phi_and_measure(lv, load);
                 if phi_t <= phi0 * (1.0 - 1e-4 * t) || Level::merit_of(r, l) < 0.1 * tolerance {
                     self.last_step = (t, false);
                     self.trial_measure = Some((r, l));

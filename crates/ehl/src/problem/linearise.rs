@@ -164,14 +164,17 @@ impl Linearisation {
         out: &mut [f64],
     ) -> f64 {
         let n = lv.n;
-        if c.elastic {
-            lv.deflect(v, &mut self.dh);
+        // `Σ v`, for the load row: the deflection forms it (in the same order).
+        let v_sum = if c.elastic {
+            let s = lv.deflect(v, &mut self.dh);
             for d in self.dh.iter_mut() {
                 *d = w - *d;
             }
+            s
         } else {
             self.dh.fill(w);
-        }
+            v.iter().sum::<f64>()
+        };
         out[0] = 0.0;
         out[n - 1] = 0.0;
         // The rows next to the ends, whose stencil reaches past them.
@@ -210,7 +213,8 @@ impl Linearisation {
                 };
             }
         }
-        let mut load = lv.dx * v.iter().sum::<f64>();
+        debug_assert_eq!(v_sum.to_bits(), v.iter().sum::<f64>().to_bits());
+        let mut load = lv.dx * v_sum;
         if self.rough {
             load += self
                 .load_h

@@ -149,10 +149,11 @@ impl Level {
         }
     }
 
-    /// `out = (1/π) K * v` on this grid (the deflection of `v`).
-    pub fn deflect(&mut self, v: &[f64], out: &mut [f64]) {
+    /// `out = (1/π) K * v` on this grid (the deflection of `v`); returns `Σ_j v_j`, which the
+    /// deflection forms on the way.
+    pub fn deflect(&mut self, v: &[f64], out: &mut [f64]) -> f64 {
         self.deflections += 1;
-        self.deflection.apply(v, self.dx, out);
+        self.deflection.apply_summed(v, self.dx, out)
     }
 
     /// A Hertzian pressure `√(1 − X²)` scaled to the load target, with `H₀` chosen so that the
@@ -340,11 +341,19 @@ impl Level {
     /// the nodes the measure counts (the nodes that are not held, [`Self::is_held`]) and is NaN
     /// at the others.
     #[inline]
-    pub fn measure_with(
+    pub fn measure_with(&self, c: &Coefficients, each: impl FnMut(usize, f64, f64)) -> (f64, f64) {
+        self.measure_at_load(c, self.load(), each)
+    }
+
+    /// [`Self::measure_with`] for a state whose load ([`Self::load`]) the caller has formed.
+    #[inline]
+    pub fn measure_at_load(
         &self,
         c: &Coefficients,
+        load: f64,
         mut each: impl FnMut(usize, f64, f64),
     ) -> (f64, f64) {
+        debug_assert_eq!(load.to_bits(), self.load().to_bits());
         let (mut rr, mut count) = (0.0, 0usize);
         for i in 1..self.n - 1 {
             let r = self.residual_at(i, c);
@@ -364,7 +373,7 @@ impl Level {
             0.0
         };
         let g = self.load_target;
-        (rel, (g - self.load()) / g)
+        (rel, (g - load) / g)
     }
 
     /// The larger of the relative residual and the relative load error (infinity if not
