@@ -132,7 +132,7 @@ impl<const W: usize> BandLu<W> {
         // Row exchanges and multipliers (the multipliers past the last row are zero, and so
         // is the padding they touch). The rows `i … i + W` that step `i` touches are kept in
         // `win` (registers), so that the chain from one step to the next is one product and
-        // no store-to-load round trip.
+        // no store-to-load round trip. (The exchanges below are written out for `W ≤ 3`.)
         const { assert!(2 * W <= WINDOW && W <= 3) };
         let mut win = [0.0; WINDOW];
         win[..W].copy_from_slice(&x[..W]);
