@@ -365,7 +365,7 @@ pub(crate) struct Hierarchy {
     /// trial, while that state stands.
     trial_measure: Option<(f64, f64)>,
     /// The residuals `r_i` and term sizes `s_i` of the state the last line search accepted
-    /// ([`Level::measure_with`]: `s_i` NaN where the measure does not count the node), and the
+    /// ([`Level::measure_at_load`]: `s_i` NaN where the measure does not count the node), and the
     /// grid and the generation of its fields they belong to: the next Newton system of that
     /// state takes them instead of evaluating them again.
     accepted: Accepted,

@@ -77,7 +77,7 @@ impl Linearisation {
         self.held[n - 1] = true;
         let interior = self.held[1..n - 1].iter_mut().zip(&lv.p[1..n - 1]);
         for ((h, p), r) in interior.zip(&residual[1..n - 1]) {
-            *h = *p <= 0.0 && *r >= 0.0;
+            *h = super::holds(*p, *r);
         }
     }
 

@@ -108,6 +108,13 @@ pub(crate) struct Level {
     deflection: FftDeflection,
 }
 
+/// Whether an interior node of pressure `p` and residual `r` is held at `P = 0`: cavitated,
+/// and its equation does not ask for pressure (`r ≥ 0`).
+#[inline]
+pub(crate) fn holds(p: f64, r: f64) -> bool {
+    p <= 0.0 && r >= 0.0
+}
+
 impl Level {
     /// A grid of `n ≥ 3` nodes on `[xa, xb]` with zero pressure, `H₀ = 0` and load `π/2`.
     pub fn new(n: usize, xa: f64, xb: f64) -> Self {
@@ -306,7 +313,7 @@ impl Level {
     /// pressure: `r_i ≥ 0`); the two end nodes are always held.
     #[inline]
     pub fn is_held(&self, i: usize, c: &Coefficients) -> bool {
-        i == 0 || i == self.n - 1 || (self.p[i] <= 0.0 && self.residual_at(i, c) >= 0.0)
+        i == 0 || i == self.n - 1 || holds(self.p[i], self.residual_at(i, c))
     }
 
     /// The size of the terms of equation `i` (Poiseuille, wedge, squeeze, right-hand side), the
@@ -332,20 +339,15 @@ impl Level {
     /// decided, counts as much as a long inlet whose Poiseuille terms are many orders of
     /// magnitude larger. Newton and the multigrid stop on this same measure.
     pub fn measure(&self, c: &Coefficients) -> (f64, f64) {
-        self.measure_with(c, |_, _, _| {})
+        self.measure_at_load(c, self.load(), |_, _, _| {})
     }
 
-    /// [`Self::measure`], handing each interior node's residual `r_i` and the size of its
-    /// terms `s_i` ([`Self::term_scale`]) to `each(i, r_i, s_i)` on the way (one evaluation of
-    /// the residuals for the measure and another sum over them). `s_i` is evaluated only at
-    /// the nodes the measure counts (the nodes that are not held, [`Self::is_held`]) and is NaN
-    /// at the others.
-    #[inline]
-    pub fn measure_with(&self, c: &Coefficients, each: impl FnMut(usize, f64, f64)) -> (f64, f64) {
-        self.measure_at_load(c, self.load(), each)
-    }
-
-    /// [`Self::measure_with`] for a state whose load ([`Self::load`]) the caller has formed.
+    /// [`Self::measure`] of a state whose load ([`Self::load`]) the caller has formed,
+    /// handing each interior node's residual `r_i` and the size of its terms `s_i`
+    /// ([`Self::term_scale`]) to `each(i, r_i, s_i)` on the way (one evaluation of the
+    /// residuals for the measure and another sum over them). `s_i` is evaluated only at the
+    /// nodes the measure counts (the nodes that are not held, [`Self::is_held`]) and is NaN at
+    /// the others.
     #[inline]
     pub fn measure_at_load(
         &self,
