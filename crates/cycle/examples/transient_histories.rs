@@ -15,6 +15,12 @@
 //! steps per solve (sub-steps included), the mean Newton steps of the levels solved in one
 //! step with and without an outlet pressure spike (largest pressure above or below 1.2 p_H),
 //! and every level as `index:steps/solves:P_max` (`P_max` the largest pressure over p_H).
+//! `sub=` sets the relative change per internal sub-step
+//! (`ehl::TransientOptions::max_substep_change`, 0.1 by default), and `against=S` solves each
+//! history and grid a second time with sub-steps of `S` and prints, after the table, how far
+//! the first run's minimum and central films lie from the second's: at the first levels of
+//! the event, where the load rises from almost nothing and the sub-steps are many, one by one,
+//! and over the rest as the largest and median relative difference.
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -34,6 +40,8 @@ fn main() {
     let mut positional = Vec::new();
     let mut show_levels = false;
     let mut track_spike = TransientOptions::default().track_spike;
+    let mut max_substep_change = TransientOptions::default().max_substep_change;
+    let mut against: Option<f64> = None;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -43,6 +51,8 @@ fn main() {
                 "tails" => multigrid.settle_tails = v != "0",
                 "levels" => show_levels = v != "0",
                 "track" => track_spike = v != "0",
+                "sub" => max_substep_change = v.parse().expect("number"),
+                "against" => against = Some(v.parse().expect("number")),
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -69,6 +79,7 @@ fn main() {
             let mut opts = TransientOptions::default().with_nodes(n);
             opts.multigrid = multigrid;
             opts.track_spike = track_spike;
+            opts.max_substep_change = max_substep_change;
             if let Some((xa, xb)) = domain {
                 opts = opts.with_domain(xa, xb);
             }
@@ -105,6 +116,18 @@ fn main() {
                 max(&|r| r.film_error),
                 1e3 * dt / run.steps.len().max(1) as f64
             );
+            if let Some(sub) = against {
+                let mut ref_opts = opts.clone();
+                ref_opts.max_substep_change = sub;
+                let reference = ehl::solve_transient(&levels, e, &lub, &ref_opts);
+                level_lines.push(match reference {
+                    Ok(r) => substep_differences(kind, n, sub, &run.steps, &r.steps),
+                    Err(e) => format!(
+                        "{kind:?}, N = {n}: sub-steps of {sub}: failed: {}",
+                        e.source
+                    ),
+                });
+            }
             if show_levels {
                 let steps: usize = s.iter().map(|r| r.iterations).sum();
                 let solves: usize = s.iter().map(|r| r.substeps.max(1)).sum();
@@ -142,4 +165,53 @@ fn main() {
     for l in &level_lines {
         println!("\n{l}");
     }
+}
+
+/// The first levels' relative differences of the minimum and central film between a run and
+/// its reference with other sub-steps, one by one, then the largest and median over the rest
+/// (the steady start, level 0, excluded).
+fn substep_differences(
+    kind: FollowerKind,
+    n: usize,
+    sub: f64,
+    run: &[ehl::StepResult],
+    reference: &[ehl::StepResult],
+) -> String {
+    const FIRST: usize = 8;
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let mut out =
+        format!("{kind:?}, N = {n}: h_min / h_c against sub-steps of {sub}, levels 1 to {FIRST}:");
+    let pairs: Vec<(f64, f64)> = run
+        .iter()
+        .zip(reference)
+        .skip(1)
+        .map(|(a, b)| (rel(a.h_min, b.h_min), rel(a.h_central, b.h_central)))
+        .collect();
+    for (m, c) in pairs.iter().take(FIRST) {
+        out += &format!(" {m:.1e}/{c:.1e}");
+    }
+    let films: Vec<String> = reference
+        .iter()
+        .skip(1)
+        .take(FIRST)
+        .map(|r| format!("{:.2}", r.h_min * 1e6))
+        .collect();
+    out += &format!(" (their reference h_min {} µm)", films.join(", "));
+    let rest = pairs.get(FIRST..).unwrap_or(&[]);
+    let stats = |f: &dyn Fn(&(f64, f64)) -> f64| {
+        let mut v: Vec<f64> = rest.iter().map(f).collect();
+        v.sort_by(f64::total_cmp);
+        match v.last() {
+            Some(max) => format!("largest {max:.1e}, median {:.1e}", v[v.len() / 2]),
+            None => "none".to_string(),
+        }
+    };
+    out += &format!(
+        "; levels {} to {}: h_min {}, h_c {}",
+        FIRST + 1,
+        pairs.len(),
+        stats(&|p| p.0),
+        stats(&|p| p.1)
+    );
+    out
 }
