@@ -15,22 +15,23 @@
 //! steps per solve (sub-steps included), the mean Newton steps of the levels solved in one
 //! step with and without an outlet pressure spike (largest pressure above or below 1.2 p_H),
 //! and every level as `index:steps/solves:P_max` (`P_max` the largest pressure over p_H).
-//! `sub=` sets the relative change per internal sub-step
-//! (`ehl::TransientOptions::max_substep_change`, 0.1 by default), and `against=S` solves each
-//! history and grid a second time with sub-steps of `S` and prints, after the table, how far
-//! the first run's minimum and central films lie from the second's: at the first levels of
-//! the event, where the load rises from almost nothing and the sub-steps are many, one by one,
-//! and over the rest as the largest and median relative difference.
+//! `step=` sets the angle step (degrees, 0.5 by default) and `sub=` the relative change per
+//! internal sub-step (`ehl::TransientOptions::max_substep_change`, 0.1 by default);
+//! `against=S` solves each history and grid a second time with sub-steps of `S` and prints,
+//! after the table, how far the first run's minimum and central films lie from the second's:
+//! at the first levels of the event, where the load rises from almost nothing and the
+//! sub-steps are many, one by one, and over the rest as the largest and median relative
+//! difference.
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
 use std::time::Instant;
 use valvetrain::{FollowerKind, ValveTrain};
 
-fn history(kind: FollowerKind) -> Vec<TimeLevel> {
+fn history(kind: FollowerKind, step_deg: f64) -> Vec<TimeLevel> {
     let train = ValveTrain::paper(kind);
     let opts = CycleOptions::default();
-    let grid = angle_grid(&train, opts.step_deg).expect("grid");
+    let grid = angle_grid(&train, step_deg).expect("grid");
     let h = train.contact_history(opts.rpm, &grid).expect("history");
     cycle::time_levels(&h).0
 }
@@ -42,6 +43,7 @@ fn main() {
     let mut track_spike = TransientOptions::default().track_spike;
     let mut max_substep_change = TransientOptions::default().max_substep_change;
     let mut against: Option<f64> = None;
+    let mut step_deg = CycleOptions::default().step_deg;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -53,6 +55,7 @@ fn main() {
                 "track" => track_spike = v != "0",
                 "sub" => max_substep_change = v.parse().expect("number"),
                 "against" => against = Some(v.parse().expect("number")),
+                "step" => step_deg = v.parse().expect("degrees"),
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -74,7 +77,7 @@ fn main() {
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut level_lines = Vec::new();
     for kind in [FollowerKind::Flat, FollowerKind::Roller] {
-        let levels = history(kind);
+        let levels = history(kind, step_deg);
         for &n in &grids {
             let mut opts = TransientOptions::default().with_nodes(n);
             opts.multigrid = multigrid;
