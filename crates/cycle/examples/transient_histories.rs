@@ -19,9 +19,9 @@
 //! internal sub-step (`ehl::TransientOptions::max_substep_change`, 0.1 by default);
 //! `against=S` solves each history and grid a second time with sub-steps of `S` and prints,
 //! after the table, how far the first run's minimum and central films lie from the second's:
-//! at the first levels of the event, where the load rises from almost nothing and the
-//! sub-steps are many, one by one, and over the rest as the largest and median relative
-//! difference.
+//! at the first `first=K` levels of the event (8 by default), where the contact changes
+//! fastest, one by one with the second run's minimum film, and over the rest as the largest
+//! and median relative difference.
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -44,6 +44,7 @@ fn main() {
     let mut max_substep_change = TransientOptions::default().max_substep_change;
     let mut against: Option<f64> = None;
     let mut step_deg = CycleOptions::default().step_deg;
+    let mut first = 8;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -56,6 +57,7 @@ fn main() {
                 "sub" => max_substep_change = v.parse().expect("number"),
                 "against" => against = Some(v.parse().expect("number")),
                 "step" => step_deg = v.parse().expect("degrees"),
+                "first" => first = v.parse().expect("count"),
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -124,7 +126,7 @@ fn main() {
                 ref_opts.max_substep_change = sub;
                 let reference = ehl::solve_transient(&levels, e, &lub, &ref_opts);
                 level_lines.push(match reference {
-                    Ok(r) => substep_differences(kind, n, sub, &run.steps, &r.steps),
+                    Ok(r) => substep_differences(kind, n, sub, &run.steps, &r.steps, first),
                     Err(e) => format!(
                         "{kind:?}, N = {n}: sub-steps of {sub}: failed: {}",
                         e.source
@@ -179,28 +181,28 @@ fn substep_differences(
     sub: f64,
     run: &[ehl::StepResult],
     reference: &[ehl::StepResult],
+    first: usize,
 ) -> String {
-    const FIRST: usize = 8;
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
     let mut out =
-        format!("{kind:?}, N = {n}: h_min / h_c against sub-steps of {sub}, levels 1 to {FIRST}:");
+        format!("{kind:?}, N = {n}: h_min / h_c against sub-steps of {sub}, levels 1 to {first}:");
     let pairs: Vec<(f64, f64)> = run
         .iter()
         .zip(reference)
         .skip(1)
         .map(|(a, b)| (rel(a.h_min, b.h_min), rel(a.h_central, b.h_central)))
         .collect();
-    for (m, c) in pairs.iter().take(FIRST) {
+    for (m, c) in pairs.iter().take(first) {
         out += &format!(" {m:.1e}/{c:.1e}");
     }
     let films: Vec<String> = reference
         .iter()
         .skip(1)
-        .take(FIRST)
+        .take(first)
         .map(|r| format!("{:.2}", r.h_min * 1e6))
         .collect();
     out += &format!(" (their reference h_min {} µm)", films.join(", "));
-    let rest = pairs.get(FIRST..).unwrap_or(&[]);
+    let rest = pairs.get(first..).unwrap_or(&[]);
     let stats = |f: &dyn Fn(&(f64, f64)) -> f64| {
         let mut v: Vec<f64> = rest.iter().map(f).collect();
         v.sort_by(f64::total_cmp);
@@ -211,7 +213,7 @@ fn substep_differences(
     };
     out += &format!(
         "; levels {} to {}: h_min {}, h_c {}",
-        FIRST + 1,
+        first + 1,
         pairs.len(),
         stats(&|p| p.0),
         stats(&|p| p.1)
