@@ -21,7 +21,9 @@
 //! after the table, how far the first run's minimum and central films lie from the second's:
 //! at the first `first=K` levels of the event (8 by default), where the contact changes
 //! fastest, one by one with the second run's minimum film, and over the rest as the largest
-//! and median relative difference.
+//! and median relative difference. `gps=` sets the film growth per step above which a level's
+//! flooded domain spans the gap's whole range (`ehl::TransientOptions::growth_per_step`,
+//! 0.02 by default; 0 holds the rule on wherever the film grows, as a study of the steps needs).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -45,6 +47,7 @@ fn main() {
     let mut against: Option<f64> = None;
     let mut step_deg = CycleOptions::default().step_deg;
     let mut first = 8;
+    let mut growth_per_step = TransientOptions::default().growth_per_step;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -58,6 +61,7 @@ fn main() {
                 "against" => against = Some(v.parse().expect("number")),
                 "step" => step_deg = v.parse().expect("degrees"),
                 "first" => first = v.parse().expect("count"),
+                "gps" => growth_per_step = v.parse().expect("number"),
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -85,6 +89,7 @@ fn main() {
             opts.multigrid = multigrid;
             opts.track_spike = track_spike;
             opts.max_substep_change = max_substep_change;
+            opts.growth_per_step = growth_per_step;
             if let Some((xa, xb)) = domain {
                 opts = opts.with_domain(xa, xb);
             }

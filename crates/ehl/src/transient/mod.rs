@@ -244,6 +244,11 @@ pub struct TransientOptions {
     /// equal in time, the conditions interpolated linearly (at most [`MAX_SUBSTEPS`]); 0 never
     /// sub-steps.
     pub max_substep_change: f64,
+    /// The relative growth of the central film in one step above which a level's flooded
+    /// domain spans the parabolic gap's whole range on both sides ([`GROWTH_PER_STEP`] by
+    /// default; 0: wherever the film grows). The growth is per step, so the rule depends on
+    /// the step: a study that refines the steps must hold it (`docs/cycle.md`).
+    pub growth_per_step: f64,
     /// Start-up.
     pub start: Start,
     /// Whether the grid and the start of a level follow an outlet pressure spike of the two
@@ -275,6 +280,7 @@ impl Default for TransientOptions {
             solver: Solver::Multigrid,
             multigrid: MultigridOptions::transient(),
             max_substep_change: 0.1,
+            growth_per_step: GROWTH_PER_STEP,
             start: Start::Steady,
             track_spike: true,
             profiles_at: Vec::new(),
@@ -1235,7 +1241,7 @@ impl Stepper<'_> {
             h_prev.max(h_steady),
             sc.c.u,
             r / b,
-            growth > GROWTH_PER_STEP,
+            growth > self.opts.growth_per_step,
         );
         // An outlet spike of the two levels before: the predicted position and the previous
         // one (m), the grid moved so that the spike keeps its place between the nodes.
