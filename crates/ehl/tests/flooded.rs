@@ -128,3 +128,55 @@ fn flooded_films_are_converged_in_domain() {
     assert!(worst < 0.01, "flooded domain not converged: {worst}");
     assert!(starved_least > 0.10, "±4.5 should starve this contact");
 }
+
+/// The wide domain of a growing film (`TransientOptions::growth_per_step`): the entrainment
+/// speed rises by 1 % a step, so the central film grows by less than the default 2 % a step
+/// and the levels keep the steady rule's domain (as with an infinite threshold); with the
+/// threshold at 0 a level whose film grew in the step before spans the parabolic gap's whole
+/// range `R/4` on both sides (moved by under a spacing where the grid follows a spike).
+#[test]
+fn the_growth_threshold_sets_the_wide_domain() {
+    let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());
+    let (w, r) = (1e5, 0.02);
+    let levels: Vec<TimeLevel> = (0..6)
+        .map(|k| TimeLevel {
+            t: 1e-3 * k as f64,
+            load_per_length: w,
+            radius: r,
+            u_e: 1.01f64.powi(k),
+            u_s: 0.0,
+        })
+        .collect();
+    let run = |gps: f64| {
+        let mut o = TransientOptions::default().with_nodes(1025);
+        o.growth_per_step = gps;
+        solve_transient(&levels, ep, &lub, &o).expect("converges")
+    };
+    let (default, wide, never) = (run(GROWTH_PER_STEP), run(0.0), run(f64::INFINITY));
+    let mut widened = 0;
+    for k in 1..levels.len() {
+        let (d, n) = (&default.steps[k], &never.steps[k]);
+        let growth = d.h_central / default.steps[k - 1].h_central - 1.0;
+        assert!(
+            growth > 0.0 && growth < GROWTH_PER_STEP,
+            "level {k}: growth {growth}"
+        );
+        assert_eq!(
+            d.domain, n.domain,
+            "level {k}: below the threshold as never"
+        );
+        let range = r / (4.0 * d.b);
+        assert!(d.domain.1 < 0.2 * range, "level {k}: {:?}", d.domain);
+        if k >= 2 && wide.steps[k - 1].h_central > wide.steps[k - 2].h_central {
+            let g = &wide.steps[k];
+            let spacing = (g.domain.1 - g.domain.0) / 1024.0;
+            assert!(
+                (g.domain.0 + range).abs() <= spacing && (g.domain.1 - range).abs() <= spacing,
+                "level {k}: {:?} against ±{range}",
+                g.domain
+            );
+            widened += 1;
+        }
+    }
+    assert!(widened >= 2, "{widened} levels widened");
+}
