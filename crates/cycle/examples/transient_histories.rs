@@ -21,9 +21,10 @@
 //! after the table, how far the first run's minimum and central films lie from the second's:
 //! at the first `first=K` levels of the event (8 by default), where the contact changes
 //! fastest, one by one with the second run's minimum film, and over the rest as the largest
-//! and median relative difference. `gps=` sets the film growth per step above which a level's
-//! flooded domain spans the gap's whole range (`ehl::TransientOptions::growth_per_step`,
-//! 0.02 by default; 0 holds the rule on wherever the film grows, as a study of the steps needs).
+//! and median relative difference. `gps=` sets the film growth per step above which a
+//! level's flooded domain spans the gap's whole range
+//! (`ehl::TransientOptions::growth_per_step`, 0.02 by default; 0 holds the wide domain
+//! wherever the film grows, as a study that refines the steps needs).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};

@@ -119,7 +119,7 @@ pub enum TransientDomain {
 /// downstream) on the side the lubricant comes from, at least 4.5 downstream, and the
 /// upstream extent on both sides when `reversal_near` (see [`reversal_near`]) or `u_e = 0`;
 /// the whole range of the parabolic gap, `R/4`, on both sides when `growing` (a film growing
-/// by more than [`GROWTH_PER_STEP`] in a step); all within that range.
+/// by more than [`TransientOptions::growth_per_step`] in a step); all within that range.
 pub fn flooded_domain(
     h_central: f64,
     u_e: f64,
