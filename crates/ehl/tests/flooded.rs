@@ -180,3 +180,45 @@ fn the_growth_threshold_sets_the_wide_domain() {
     }
     assert!(widened >= 2, "{widened} levels widened");
 }
+
+/// A contact that does not change keeps its film and its steady domain: the first level after
+/// the steady start judges the growth by Moes' film at the two levels' conditions, so the
+/// formula's own error (here, at a light load, Moes' film is well above the solved one) does
+/// not read as growth and widen the domain.
+#[test]
+fn a_constant_contact_is_not_read_as_growing() {
+    let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());
+    let (w, r, u) = (2e4, 0.02, 2.0);
+    let levels: Vec<TimeLevel> = (0..4)
+        .map(|k| TimeLevel {
+            t: 1e-4 * k as f64,
+            load_per_length: w,
+            radius: r,
+            u_e: u,
+            u_s: 0.0,
+        })
+        .collect();
+    let o = TransientOptions::default().with_nodes(513);
+    let run = solve_transient(&levels, ep, &lub, &o).expect("converges");
+    let c = ehl::LineContact::new(w, r, u, ep).expect("contact");
+    let moes = ehl::formulas::moes_h_central(c.moes_m(lub.eta0), c.moes_l(lub.eta0, lub.alpha()));
+    let solved = run.steps[0].h_central * r / (c.hertz_half_width() * c.hertz_half_width());
+    assert!(
+        moes > (1.0 + GROWTH_PER_STEP) * solved,
+        "Moes {moes} against the solved {solved}"
+    );
+    let range = r / (4.0 * c.hertz_half_width());
+    for (k, s) in run.steps.iter().enumerate().skip(1) {
+        assert!(
+            s.domain.1 < 0.5 * range,
+            "level {k}: {:?} (range ±{range})",
+            s.domain
+        );
+        assert!(s.resolution.adequate, "level {k}: {:?}", s.resolution);
+        let change = s.h_min / run.steps[0].h_min - 1.0;
+        assert!(
+            change.abs() < 1e-3,
+            "level {k}: the film moved by {change:e}"
+        );
+    }
+}

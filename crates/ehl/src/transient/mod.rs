@@ -458,6 +458,8 @@ struct History {
     t: f64,
     /// Mean entrainment speed u_e (m/s).
     u_e: f64,
+    /// Moes' central film at that level's conditions (m; 0 where `u_e = 0`).
+    h_formula: f64,
 }
 
 /// The deflection of a past level's pressure beyond that level's grid: on its own spacing,
@@ -1108,6 +1110,20 @@ struct Stepper<'a> {
 }
 
 impl Stepper<'_> {
+    /// Moes' central film at a level's conditions (`contact`) in its Hertzian units
+    /// (`h R / b²`), 0 where `u_e = 0`.
+    fn formula_film(&self, lvl: &TimeLevel, contact: &LineContact) -> f64 {
+        if lvl.u_e == 0.0 {
+            return 0.0;
+        }
+        let lub = self.lubricant;
+        central_film_guess(
+            contact.moes_m(lub.eta0),
+            contact.moes_l(lub.eta0, lub.alpha()),
+            self.opts.elasticity == Elasticity::Elastic,
+        )
+    }
+
     /// The scaling of a level (validated conditions).
     fn scales(&self, lvl: &TimeLevel) -> (LevelScales, LineContact) {
         let contact = LineContact::new(lvl.load_per_length, lvl.radius, lvl.u_e, self.e_prime)
@@ -1218,24 +1234,22 @@ impl Stepper<'_> {
         // the steady film at this level's conditions (a film growing fast needs the longer
         // inlet of the film it grows towards).
         let h_prev = prev_central_film(&self.hist[n_h - 1], b, r);
-        let h_steady = if lvl.u_e == 0.0 {
-            0.0
-        } else {
-            let lub = self.lubricant;
-            central_film_guess(
-                contact.moes_m(lub.eta0),
-                contact.moes_l(lub.eta0, lub.alpha()),
-                sc.c.elastic,
-            )
-        };
-        // A growing film: its growth over the last step (or, after the first level, towards
-        // the steady film).
+        let h_steady = self.formula_film(lvl, &contact);
+        let h_formula = h_steady * (b * b / r);
+        // A growing film: its growth over the last step (or, after the first level, the
+        // growth of Moes' film from the previous level's conditions to this one's, which
+        // the formula's own error does not bias).
         let growth = if n_h >= 2 {
             let older = prev_central_film(&self.hist[n_h - 2], b, r);
             let w = dt / (prev_t - self.hist[n_h - 2].t);
             w * (h_prev - older) / older.abs().max(1e-300)
         } else {
-            (h_steady - h_prev) / h_prev.abs().max(1e-300)
+            let before = self.hist[n_h - 1].h_formula;
+            if h_formula > 0.0 && before > 0.0 {
+                h_formula / before - 1.0
+            } else {
+                (h_steady - h_prev) / h_prev.abs().max(1e-300)
+            }
         };
         self.place_grid(
             h_prev.max(h_steady),
@@ -1407,6 +1421,8 @@ impl Stepper<'_> {
         hnew.p_h = sc.p_h_pa;
         hnew.t = lvl.t;
         hnew.u_e = lvl.u_e;
+        let (_, contact) = self.scales(lvl);
+        hnew.h_formula = self.formula_film(lvl, &contact) * film_scale;
         self.hist.push(hnew);
     }
 }
@@ -1773,6 +1789,7 @@ mod tests {
             p_h,
             t: 0.0,
             u_e: 1.0,
+            h_formula: 0.0,
         }
     }
 
