@@ -21,10 +21,10 @@
 //! after the table, how far the first run's minimum and central films lie from the second's:
 //! at the first `first=K` levels of the event (8 by default), where the contact changes
 //! fastest, one by one with the second run's minimum film, and over the rest as the largest
-//! and median relative difference. `gps=` sets the film growth per step above which a
-//! level's flooded domain spans the gap's whole range
-//! (`ehl::TransientOptions::growth_per_step`, 0.02 by default; 0 holds the wide domain
-//! wherever the film grows, as a study that refines the steps needs).
+//! and median relative difference. `growth=` sets the film growth, over the time the
+//! lubricant takes to cross a half-width, above which a level's flooded domain spans the
+//! gap's whole range (`ehl::TransientOptions::growth_per_transit`, 0.02 by default; 0 holds
+//! the wide domain wherever the film grows).
 
 use cycle::{CycleOptions, angle_grid};
 use ehl::{Lubricant, TimeLevel, TransientOptions};
@@ -48,7 +48,7 @@ fn main() {
     let mut against: Option<f64> = None;
     let mut step_deg = CycleOptions::default().step_deg;
     let mut first = 8;
-    let mut growth_per_step = TransientOptions::default().growth_per_step;
+    let mut growth_per_transit = TransientOptions::default().growth_per_transit;
     for a in std::env::args().skip(1) {
         match a.split_once('=') {
             Some((k, v)) => match k {
@@ -62,7 +62,7 @@ fn main() {
                 "against" => against = Some(v.parse().expect("number")),
                 "step" => step_deg = v.parse().expect("degrees"),
                 "first" => first = v.parse().expect("count"),
-                "gps" => growth_per_step = v.parse().expect("number"),
+                "growth" => growth_per_transit = v.parse().expect("number"),
                 _ => panic!("unknown option {k}"),
             },
             None => positional.push(a),
@@ -90,7 +90,7 @@ fn main() {
             opts.multigrid = multigrid;
             opts.track_spike = track_spike;
             opts.max_substep_change = max_substep_change;
-            opts.growth_per_step = growth_per_step;
+            opts.growth_per_transit = growth_per_transit;
             if let Some((xa, xb)) = domain {
                 opts = opts.with_domain(xa, xb);
             }

@@ -4,7 +4,7 @@
 //! domain-convergence criterion: within 1 % on the minimum film of every level).
 
 use ehl::contact;
-use ehl::transient::{GROWTH_PER_STEP, flooded_domain, reversal_near};
+use ehl::transient::{GROWTH_PER_TRANSIT, flooded_domain, reversal_near};
 use ehl::{Elasticity, Lubricant, TimeLevel, TransientOptions, solve_transient};
 
 /// The rule: the steady inlet `max(4.5, 12√(2H))` upstream and at least 4.5 downstream,
@@ -36,7 +36,7 @@ fn the_rule() {
     assert_eq!(flooded_domain(8.0, 1.0, 100.0, false, false), (-25.0, 12.0));
     // …but never below 4.5 (the contact always fits).
     assert_eq!(flooded_domain(8.0, 1.0, 4.0, false, true), (-4.5, 4.5));
-    const { assert!(GROWTH_PER_STEP > 0.0 && GROWTH_PER_STEP < 0.1) };
+    const { assert!(GROWTH_PER_TRANSIT > 0.0 && GROWTH_PER_TRANSIT < 0.1) };
 }
 
 /// `u_e = U cos(πt/T)` through zero at `t = T/2` (`T` = 10 ms): the levels within the
@@ -129,37 +129,39 @@ fn flooded_films_are_converged_in_domain() {
     assert!(starved_least > 0.10, "±4.5 should starve this contact");
 }
 
-/// The wide domain of a growing film (`TransientOptions::growth_per_step`): the entrainment
-/// speed rises by 1 % a step, so the central film grows by less than the default 2 % a step
-/// and the levels keep the steady rule's domain (as with an infinite threshold); with the
-/// threshold at 0 a level whose film grew in the step before spans the parabolic gap's whole
-/// range `R/4` on both sides (moved by under a spacing where the grid follows a spike).
+/// The wide domain of a growing film (`TransientOptions::growth_per_transit`): the entrainment
+/// speed rises by 1 % a step, so the central film grows by less than the default 2 % in the
+/// time `b/u_e` the lubricant takes to cross a half-width, and the levels keep the steady
+/// rule's domain (as with an infinite threshold); with the threshold at 0 a level whose film
+/// grew in the step before spans the parabolic gap's whole range `R/4` on both sides (moved
+/// by under a spacing where the grid follows a spike).
 #[test]
 fn the_growth_threshold_sets_the_wide_domain() {
     let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());
-    let (w, r) = (1e5, 0.02);
+    let (w, r, dt) = (1e5, 0.02, 1e-3);
     let levels: Vec<TimeLevel> = (0..6)
         .map(|k| TimeLevel {
-            t: 1e-3 * k as f64,
+            t: dt * k as f64,
             load_per_length: w,
             radius: r,
             u_e: 1.01f64.powi(k),
             u_s: 0.0,
         })
         .collect();
-    let run = |gps: f64| {
+    let run = |threshold: f64| {
         let mut o = TransientOptions::default().with_nodes(1025);
-        o.growth_per_step = gps;
+        o.growth_per_transit = threshold;
         solve_transient(&levels, ep, &lub, &o).expect("converges")
     };
-    let (default, wide, never) = (run(GROWTH_PER_STEP), run(0.0), run(f64::INFINITY));
+    let (default, wide, never) = (run(GROWTH_PER_TRANSIT), run(0.0), run(f64::INFINITY));
     let mut widened = 0;
-    for k in 1..levels.len() {
+    for (k, level) in levels.iter().enumerate().skip(1) {
         let (d, n) = (&default.steps[k], &never.steps[k]);
         let growth = d.h_central / default.steps[k - 1].h_central - 1.0;
+        let per_transit = growth * d.b / (level.u_e * dt);
         assert!(
-            growth > 0.0 && growth < GROWTH_PER_STEP,
-            "level {k}: growth {growth}"
+            growth > 0.0 && per_transit < GROWTH_PER_TRANSIT,
+            "level {k}: growth {growth}, {per_transit} a transit"
         );
         assert_eq!(
             d.domain, n.domain,
@@ -179,6 +181,66 @@ fn the_growth_threshold_sets_the_wide_domain() {
         }
     }
     assert!(widened >= 2, "{widened} levels widened");
+}
+
+/// The wide domain does not depend on the time step: the entrainment speed grows as
+/// `e^{σt}` with `σ = 1000 s⁻¹`, so the film grows by several per cent in the time `b/u_e`
+/// the lubricant takes to cross a half-width. Solved with steps of 100 µs and of 25 µs, every
+/// level from 300 µs on spans the parabolic gap's whole range in both runs, although with the
+/// shorter steps the film grows by under 2 % a step (a threshold per step would keep the
+/// steady domain there, and the two runs' films would differ by the domain alone).
+#[test]
+fn the_wide_domain_does_not_depend_on_the_time_step() {
+    let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());
+    let (w, r, sigma) = (1e5, 0.02, 1e3);
+    let run = |dt: f64, n: usize| {
+        let levels: Vec<TimeLevel> = (0..n)
+            .map(|k| TimeLevel {
+                t: dt * k as f64,
+                load_per_length: w,
+                radius: r,
+                u_e: (sigma * dt * k as f64).exp(),
+                u_s: 0.0,
+            })
+            .collect();
+        let o = TransientOptions::default().with_nodes(1025);
+        solve_transient(&levels, ep, &lub, &o).expect("converges")
+    };
+    let (coarse, fine) = (run(1e-4, 6), run(2.5e-5, 21));
+    let spans_the_range = |s: &ehl::StepResult| {
+        let range = r / (4.0 * s.b);
+        let spacing = (s.domain.1 - s.domain.0) / 1024.0;
+        (s.domain.0 + range).abs() <= spacing && (s.domain.1 - range).abs() <= spacing
+    };
+    // The film takes a few transits to respond, and the rule reads the growth of the step
+    // before: every level is wide from the third coarse step (300 µs) and from the eighth
+    // fine one (200 µs).
+    for (k, s) in coarse.steps.iter().enumerate().skip(3) {
+        assert!(spans_the_range(s), "100 µs, level {k}: {:?}", s.domain);
+    }
+    let mut slow_steps = 0;
+    for (k, s) in fine.steps.iter().enumerate().skip(8) {
+        assert!(spans_the_range(s), "25 µs, level {k}: {:?}", s.domain);
+        let growth = s.h_central / fine.steps[k - 1].h_central - 1.0;
+        assert!(growth > 0.0, "25 µs, level {k}: growth {growth}");
+        if growth < GROWTH_PER_TRANSIT {
+            slow_steps += 1;
+        }
+    }
+    assert!(
+        slow_steps >= 10,
+        "{slow_steps} levels grew by under 2 % a step"
+    );
+    // The same physical times (every fourth fine level): the same film within 2 %.
+    for (k, c) in coarse.steps.iter().enumerate().skip(3) {
+        let f = &fine.steps[4 * k];
+        let d = f.h_min / c.h_min - 1.0;
+        eprintln!(
+            "t = {:.1e} s: h_min {:.4e} / {:.4e} m ({d:+.2e})",
+            c.t, c.h_min, f.h_min
+        );
+        assert!(d.abs() < 0.02, "t = {} s: {d:e}", c.t);
+    }
 }
 
 /// A contact that does not change keeps its film and its steady domain: the first level after
@@ -204,7 +266,7 @@ fn a_constant_contact_is_not_read_as_growing() {
     let moes = ehl::formulas::moes_h_central(c.moes_m(lub.eta0), c.moes_l(lub.eta0, lub.alpha()));
     let solved = run.steps[0].h_central * r / (c.hertz_half_width() * c.hertz_half_width());
     assert!(
-        moes > (1.0 + GROWTH_PER_STEP) * solved,
+        moes > (1.0 + GROWTH_PER_TRANSIT) * solved,
         "Moes {moes} against the solved {solved}"
     );
     let range = r / (4.0 * c.hertz_half_width());

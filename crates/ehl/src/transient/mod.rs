@@ -119,7 +119,8 @@ pub enum TransientDomain {
 /// downstream) on the side the lubricant comes from, at least 4.5 downstream, and the
 /// upstream extent on both sides when `reversal_near` (see [`reversal_near`]) or `u_e = 0`;
 /// the whole range of the parabolic gap, `R/4`, on both sides when `growing` (a film growing
-/// by more than [`TransientOptions::growth_per_step`] in a step); all within that range.
+/// by more than [`TransientOptions::growth_per_transit`] in the time the lubricant takes to
+/// cross a half-width); all within that range.
 pub fn flooded_domain(
     h_central: f64,
     u_e: f64,
@@ -141,14 +142,16 @@ pub fn flooded_domain(
     if u_e >= 0.0 { (-up, down) } else { (-down, up) }
 }
 
-/// The relative growth of the central film in one step above which the level's domain spans
-/// the parabolic gap's whole range on both sides. Separating surfaces draw lubricant in from
-/// both sides, and where the pressure vanishes (the cavitation condition) the equations do
-/// not conserve the mass there: a fast-growing film depends on how far the lubricant extends
-/// downstream as well as upstream (at the impulsive start of a flat follower's event, the
-/// film a step after the start is 50 % thicker with the domain at the range's ends than with
-/// the steady rule's).
-pub const GROWTH_PER_STEP: f64 = 0.02;
+/// The relative growth of the central film, in the time `b/|u_e|` the lubricant takes to
+/// cross a Hertzian half-width, above which the level's domain spans the parabolic gap's
+/// whole range on both sides. Separating surfaces draw lubricant in from both sides, and where
+/// the pressure vanishes (the cavitation condition) the equations do not conserve the mass
+/// there: a fast-growing film depends on how far the lubricant extends downstream as well as
+/// upstream (at the impulsive start of a flat follower's event, the film a step after the
+/// start is 50 % thicker with the domain at the range's ends than with the steady rule's). A
+/// rate in the contact's own time, not a growth per step, so that the domain does not change
+/// when the time step is refined.
+pub const GROWTH_PER_TRANSIT: f64 = 0.02;
 
 /// For each level, whether an entrainment reversal is near: a level with the opposite sign of
 /// `u_e` (or `u_e = 0`) lies within the time `τ_k = X_in b_k / |u_e,k|` the lubricant takes
@@ -244,11 +247,11 @@ pub struct TransientOptions {
     /// equal in time, the conditions interpolated linearly (at most [`MAX_SUBSTEPS`]); 0 never
     /// sub-steps.
     pub max_substep_change: f64,
-    /// The relative growth of the central film in one step above which a level's flooded
-    /// domain spans the parabolic gap's whole range on both sides ([`GROWTH_PER_STEP`] by
-    /// default; 0: wherever the film grows). The growth is per step, so the rule depends on
-    /// the step: a study that refines the steps must hold it (`docs/cycle.md`).
-    pub growth_per_step: f64,
+    /// The relative growth of the central film in the time `b/|u_e|` the lubricant takes to
+    /// cross a half-width above which a level's flooded domain spans the parabolic gap's
+    /// whole range on both sides ([`GROWTH_PER_TRANSIT`] by default; 0: wherever the film
+    /// grows; a level with `u_e = 0` and a growing film always).
+    pub growth_per_transit: f64,
     /// Start-up.
     pub start: Start,
     /// Whether the grid and the start of a level follow an outlet pressure spike of the two
@@ -280,7 +283,7 @@ impl Default for TransientOptions {
             solver: Solver::Multigrid,
             multigrid: MultigridOptions::transient(),
             max_substep_change: 0.1,
-            growth_per_step: GROWTH_PER_STEP,
+            growth_per_transit: GROWTH_PER_TRANSIT,
             start: Start::Steady,
             track_spike: true,
             profiles_at: Vec::new(),
@@ -1238,7 +1241,8 @@ impl Stepper<'_> {
         let h_formula = h_steady * (b * b / r);
         // A growing film: its growth over the last step (or, after the first level, the
         // growth of Moes' film from the previous level's conditions to this one's, which
-        // the formula's own error does not bias).
+        // the formula's own error does not bias), as a rate over the time the lubricant
+        // takes to cross a half-width.
         let growth = if n_h >= 2 {
             let older = prev_central_film(&self.hist[n_h - 2], b, r);
             let w = dt / (prev_t - self.hist[n_h - 2].t);
@@ -1251,12 +1255,9 @@ impl Stepper<'_> {
                 (h_steady - h_prev) / h_prev.abs().max(1e-300)
             }
         };
-        self.place_grid(
-            h_prev.max(h_steady),
-            sc.c.u,
-            r / b,
-            growth > self.opts.growth_per_step,
-        );
+        let growing = growth > 0.0
+            && (lvl.u_e == 0.0 || growth * b / (lvl.u_e.abs() * dt) > self.opts.growth_per_transit);
+        self.place_grid(h_prev.max(h_steady), sc.c.u, r / b, growing);
         // An outlet spike of the two levels before: the predicted position and the previous
         // one (m), the grid moved so that the spike keeps its place between the nodes.
         let spike = self.follow_spike(lvl, dt, b);
