@@ -134,7 +134,9 @@ fn flooded_films_are_converged_in_domain() {
 /// time `b/u_e` the lubricant takes to cross a half-width, and the levels keep the steady
 /// rule's domain (as with an infinite threshold); with the threshold at 0 a level whose film
 /// grew in the step before spans the parabolic gap's whole range `R/4` on both sides (moved
-/// by under a spacing where the grid follows a spike).
+/// by under a spacing where the grid follows a spike). (With the threshold at 0 the levels
+/// alternate: the wide domain's film is 0.6 % thinner than the steady rule's, more than the
+/// growth of a step.)
 #[test]
 fn the_growth_threshold_sets_the_wide_domain() {
     let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());
@@ -169,7 +171,9 @@ fn the_growth_threshold_sets_the_wide_domain() {
         );
         let range = r / (4.0 * d.b);
         assert!(d.domain.1 < 0.2 * range, "level {k}: {:?}", d.domain);
-        if k >= 2 && wide.steps[k - 1].h_central > wide.steps[k - 2].h_central {
+        // A level whose film clearly grew in the step before (by more than 1e-3: the rule
+        // reads the film at x = 0 interpolated on the grid, the result its own measure).
+        if k >= 2 && wide.steps[k - 1].h_central > (1.0 + 1e-3) * wide.steps[k - 2].h_central {
             let g = &wide.steps[k];
             let spacing = (g.domain.1 - g.domain.0) / 1024.0;
             assert!(

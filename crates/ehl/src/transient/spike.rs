@@ -40,8 +40,11 @@ pub const SPIKE_PRESSURE: f64 = 1.2;
 pub const MAX_SPACING: f64 = 0.1;
 
 /// The largest move of the spike between the two previous levels (their spacings): a larger
-/// one is a spike that has changed sides (a reversal of the entrainment) or appeared.
-pub const MAX_MOVE: f64 = 2.0;
+/// one is a spike that has changed sides (a reversal of the entrainment, two half-widths or
+/// more) or appeared. Where the half-width changes fast the spike moves several spacings a
+/// step as the contact grows or shrinks (at the end of the paper roller's event on 4097
+/// nodes, 2–3 spacings a sub-step), and there a start that follows it matters most.
+pub const MAX_MOVE: f64 = 8.0;
 
 /// The nodes on each side of the predicted spike whose start is the moved previous pressure.
 pub const WINDOW: usize = 6;
