@@ -847,8 +847,10 @@ fn extrapolate_start(p: &mut [f64], older: &[f64], w: f64) {
 /// The largest grid on which [`WARM_START_MERIT`] applies. On finer grids the outlet spike is
 /// sharper and more levels creep on the finest grid alone; there a start is solved on the
 /// finest grid alone only below [`FINE_GRID_WARM_START_MERIT`]. (On the paper's histories at
-/// 4097 nodes, the finest grid first from merit 0.1 costs twice the time per level.)
-pub const WARM_START_MAX_NODES: usize = 1025;
+/// 2049 nodes the finest grid first from merit 0.1 executes 36 % fewer instructions than a
+/// full-multigrid pass first from 1e-3; at 4097 nodes it takes 1.3–1.7 times the Newton
+/// steps, creeping behind the spike.)
+pub const WARM_START_MAX_NODES: usize = 2049;
 
 /// The warm-start merit of grids finer than [`WARM_START_MAX_NODES`].
 pub const FINE_GRID_WARM_START_MERIT: f64 = 1e-3;
