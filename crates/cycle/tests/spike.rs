@@ -34,9 +34,9 @@ fn roughness(steps: &[StepResult]) -> f64 {
     d.iter().sum::<f64>() / d.len() as f64
 }
 
-/// Measured: 1020 Newton steps with the spike followed, 1273 without (−20 %; the test asks
-/// for 12 %); the spike's height jumps by a mean 0.24 p_H from level to level against 0.70
-/// (the test asks for at most 0.6 of it); the minimum films differ by at most 2.2e-4 of
+/// Measured: 1019 Newton steps with the spike followed, 1275 without (−20 %; the test asks
+/// for 12 %); the spike's height jumps by a mean 0.35 p_H from level to level against 0.70
+/// (the test asks for at most 0.6 of it); the minimum films differ by at most 5.8e-4 of
 /// themselves, against this grid's discretisation error of up to 5e-3 (h_min of the
 /// 4097-node run; the test asks for 1e-3).
 #[test]
@@ -58,4 +58,42 @@ fn following_the_spike_cuts_the_newton_steps_of_the_flat_history() {
     assert!((a as f64) <= 0.88 * b as f64);
     assert!(ra <= 0.6 * rb);
     assert!(worst <= 1e-3);
+}
+
+/// At the end of the roller's event the contact shrinks fast: on 4097 nodes the outlet spike
+/// moves 2–3 spacings a sub-step, and the grid and the start follow it
+/// (`transient/spike.rs`, `MAX_MOVE`). The event's last twelve levels, started from the
+/// steady film at the first of them: every level converges, and the solves of the last level
+/// (11 sub-steps) take at most 12 Newton steps on average. Measured: 97 Newton steps over the
+/// 11 solves; with the spike followed only while it moves at most 2 spacings a step, a level
+/// of the twelve does not converge.
+#[test]
+fn the_spike_is_followed_where_the_contact_shrinks_fast() {
+    let levels = history(FollowerKind::Roller);
+    let tail = &levels[levels.len() - 12..];
+    let opts = TransientOptions::default().with_nodes(4097);
+    let run = ehl::solve_transient(
+        tail,
+        ehl::contact::paper_e_prime(),
+        &Lubricant::paper(),
+        &opts,
+    )
+    .expect("every level converges");
+    for (k, s) in run.steps.iter().enumerate() {
+        eprintln!(
+            "level {k}: {} Newton steps over {} solves, P_max {:.2}",
+            s.iterations,
+            s.substeps,
+            s.p_max / s.p_h
+        );
+    }
+    let last = run.steps.last().expect("levels");
+    assert!(last.converged);
+    assert!(last.substeps >= 8, "{} sub-steps", last.substeps);
+    assert!(
+        last.iterations <= 12 * last.substeps,
+        "{} Newton steps over {} solves",
+        last.iterations,
+        last.substeps
+    );
 }
