@@ -8,8 +8,8 @@
 //! paper's flat-follower event (φ = 55°…75°, 0.5° steps, 257 nodes, flooded domains) against a
 //! run on 1025 nodes with the same steps: the estimate bounds the measured difference of the
 //! minimum and central films at ≥ 90 % of the angles (measured: all 82), and its median
-//! ratio to it is in [1.5, 12] (measured 6.95: the films converge faster than second order
-//! there, so the estimate is conservative; an estimate, not a bound).
+//! ratio to it is in [1.5, 12] (measured 2.90, near the 3.2 of a second-order scheme in its
+//! asymptotic range; an estimate, not a bound).
 
 use cycle::{CycleOptions, run_history};
 use ehl::{Lubricant, TransientOptions};
