@@ -1,14 +1,15 @@
 //! Convergence study of the cam-cycle resolution (`docs/cycle.md`): the paper's flat and
 //! roller followers at 3000 rpm, each run set beside a reference with a domain `2×` wider
-//! (each level's flooded domain scaled by 2), 4× the nodes and half the angle step. For the
+//! (each level's flooded domain scaled by 2), 4× the nodes, half the angle step and half the
+//! relative change per internal sub-step (`ehl::TransientOptions::max_substep_change`). For the
 //! transient minimum and central films it prints the median and the largest relative
 //! difference over the angles both runs share, the thinnest film of the event and the wall
 //! time of the transient run.
 //!
 //! `cargo run --release -p cycle --example convergence -- [NODES:STEP[:SCALE],…] [F:G:S]`
 //! (default `257:0.25,513:0.25,1025:0.25`; `SCALE` multiplies each level's domain). The
-//! reference has `F` times the grid intervals, `1/G` times the step and `S` times the domain
-//! (default `4:2:2`).
+//! reference has `F` times the grid intervals, `1/G` times the step and the sub-steps' change,
+//! and `S` times the domain (default `4:2:2`).
 
 use cycle::{CycleOptions, run_cycle};
 use ehl::Lubricant;
@@ -23,7 +24,7 @@ struct Run {
     seconds: f64,
 }
 
-fn run(kind: FollowerKind, nodes: usize, step_deg: f64, scale: f64) -> Run {
+fn run(kind: FollowerKind, nodes: usize, step_deg: f64, scale: f64, substep: f64) -> Run {
     let mut opts = CycleOptions {
         step_deg,
         quasi_steady: false,
@@ -31,6 +32,7 @@ fn run(kind: FollowerKind, nodes: usize, step_deg: f64, scale: f64) -> Run {
         ..CycleOptions::default()
     };
     opts.ehl.nodes = nodes;
+    opts.ehl.max_substep_change = substep;
     // One factor per level (more than any run has).
     opts.ehl.grid_scale = vec![scale; 1 << 16];
     let t = Instant::now();
@@ -117,6 +119,8 @@ fn main() {
         "| follower | nodes / step / domain | reference | angles | h_min median / max at φ | h_c median / max | thinnest h_min (µm) at φ | reference thinnest | time (s) |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    // The internal sub-steps are refined with the angle step.
+    let substep = ehl::TransientOptions::default().max_substep_change;
     for kind in [FollowerKind::Flat, FollowerKind::Roller] {
         for &(nodes, step, scale) in &specs {
             let (rn, rs, rx) = (
@@ -124,8 +128,8 @@ fn main() {
                 step / reference.1,
                 reference.2 * scale,
             );
-            let a = run(kind, nodes, step, scale);
-            let r = run(kind, rn, rs, rx);
+            let a = run(kind, nodes, step, scale, substep);
+            let r = run(kind, rn, rs, rx, substep / reference.1);
             let (hm, hx, count, hat) = differences(&a, &r, |v| v.0);
             let (cm, cx, _, _) = differences(&a, &r, |v| v.1);
             println!(
