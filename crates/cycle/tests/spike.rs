@@ -5,22 +5,15 @@
 
 mod common;
 
-use common::history;
-use ehl::{Lubricant, StepResult, TimeLevel, TransientOptions};
+use common::{history, solve};
+use ehl::{StepResult, TimeLevel, TransientOptions};
 use valvetrain::FollowerKind;
 
 fn run(levels: &[TimeLevel], track: bool) -> Vec<StepResult> {
     let mut opts = TransientOptions::default().with_nodes(1025);
     assert!(opts.track_spike, "on by default");
     opts.track_spike = track;
-    ehl::solve_transient(
-        levels,
-        ehl::contact::paper_e_prime(),
-        &Lubricant::paper(),
-        &opts,
-    )
-    .expect("every level converges")
-    .steps
+    solve(levels, &opts).steps
 }
 
 /// The mean of `|P_{k+1} − 2P_k + P_{k−1}|` of the largest pressure (over p_H) over the levels
@@ -72,13 +65,7 @@ fn the_spike_is_followed_where_the_contact_shrinks_fast() {
     let levels = history(FollowerKind::Roller);
     let tail = &levels[levels.len() - 12..];
     let opts = TransientOptions::default().with_nodes(4097);
-    let run = ehl::solve_transient(
-        tail,
-        ehl::contact::paper_e_prime(),
-        &Lubricant::paper(),
-        &opts,
-    )
-    .expect("every level converges");
+    let run = solve(tail, &opts);
     for (k, s) in run.steps.iter().enumerate() {
         eprintln!(
             "level {k}: {} Newton steps over {} solves, P_max {:.2}",

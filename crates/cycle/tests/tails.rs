@@ -4,8 +4,8 @@
 
 mod common;
 
-use common::history;
-use ehl::{Lubricant, TimeLevel, TransientOptions};
+use common::{history, solve};
+use ehl::{TimeLevel, TransientOptions};
 use valvetrain::FollowerKind;
 
 /// Newton steps summed over the levels, and the minimum films.
@@ -13,13 +13,7 @@ fn run(levels: &[TimeLevel], settle: bool) -> (usize, Vec<f64>) {
     let mut opts = TransientOptions::default().with_nodes(257);
     assert!(opts.multigrid.settle_tails, "on by default for time levels");
     opts.multigrid.settle_tails = settle;
-    let run = ehl::solve_transient(
-        levels,
-        ehl::contact::paper_e_prime(),
-        &Lubricant::paper(),
-        &opts,
-    )
-    .expect("every level converges");
+    let run = solve(levels, &opts);
     let steps = run.steps.iter().map(|s| s.iterations).sum();
     (steps, run.steps.iter().map(|s| s.h_min).collect())
 }

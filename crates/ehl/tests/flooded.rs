@@ -129,6 +129,14 @@ fn flooded_films_are_converged_in_domain() {
     assert!(starved_least > 0.10, "±4.5 should starve this contact");
 }
 
+/// Whether a level of a 1025-node run spans the parabolic gap's whole range `±R/4` (radius
+/// `r`, m) within a spacing (the grid may follow a spike by under one).
+fn spans_the_range(s: &ehl::StepResult, r: f64) -> bool {
+    let range = r / (4.0 * s.b);
+    let spacing = (s.domain.1 - s.domain.0) / 1024.0;
+    (s.domain.0 + range).abs() <= spacing && (s.domain.1 - range).abs() <= spacing
+}
+
 /// The wide domain of a growing film (`TransientOptions::growth_per_transit`): the entrainment
 /// speed rises by 1 % a step, so the central film grows by less than the default 2 % in the
 /// time `b/u_e` the lubricant takes to cross a half-width, and the levels keep the steady
@@ -175,9 +183,8 @@ fn the_growth_threshold_sets_the_wide_domain() {
         // reads the film at x = 0 interpolated on the grid, the result its own measure).
         if k >= 2 && wide.steps[k - 1].h_central > (1.0 + 1e-3) * wide.steps[k - 2].h_central {
             let g = &wide.steps[k];
-            let spacing = (g.domain.1 - g.domain.0) / 1024.0;
             assert!(
-                (g.domain.0 + range).abs() <= spacing && (g.domain.1 - range).abs() <= spacing,
+                spans_the_range(g, r),
                 "level {k}: {:?} against ±{range}",
                 g.domain
             );
@@ -211,20 +218,15 @@ fn the_wide_domain_does_not_depend_on_the_time_step() {
         solve_transient(&levels, ep, &lub, &o).expect("converges")
     };
     let (coarse, fine) = (run(1e-4, 6), run(2.5e-5, 21));
-    let spans_the_range = |s: &ehl::StepResult| {
-        let range = r / (4.0 * s.b);
-        let spacing = (s.domain.1 - s.domain.0) / 1024.0;
-        (s.domain.0 + range).abs() <= spacing && (s.domain.1 - range).abs() <= spacing
-    };
     // The film takes a few transits to respond, and the rule reads the growth of the step
     // before: every level is wide from the third coarse step (300 µs) and from the eighth
     // fine one (200 µs).
     for (k, s) in coarse.steps.iter().enumerate().skip(3) {
-        assert!(spans_the_range(s), "100 µs, level {k}: {:?}", s.domain);
+        assert!(spans_the_range(s, r), "100 µs, level {k}: {:?}", s.domain);
     }
     let mut slow_steps = 0;
     for (k, s) in fine.steps.iter().enumerate().skip(8) {
-        assert!(spans_the_range(s), "25 µs, level {k}: {:?}", s.domain);
+        assert!(spans_the_range(s, r), "25 µs, level {k}: {:?}", s.domain);
         let growth = s.h_central / fine.steps[k - 1].h_central - 1.0;
         assert!(growth > 0.0, "25 µs, level {k}: growth {growth}");
         if growth < GROWTH_PER_TRANSIT {
