@@ -5,11 +5,16 @@
 //! second-order scheme in its asymptotic range the error of `f_N` is `e_N ≈ |f_N − f_{N/2}|/3`,
 //! and its difference from a reference on `4(N−1)+1` nodes is `e_N (1 − 1/16)`, so the
 //! estimate is about 3.2 times the measured error and bounds it. Checked on part of the
-//! paper's flat-follower event (φ = 55°…75°, 0.5° steps, 257 nodes, flooded domains) against a
-//! run on 1025 nodes with the same steps: the estimate bounds the measured difference of the
-//! minimum and central films at ≥ 90 % of the angles (measured: all 82), and its median
-//! ratio to it is in [1.5, 12] (measured 2.90, near the 3.2 of a second-order scheme in its
-//! asymptotic range; an estimate, not a bound).
+//! paper's flat-follower event (41 angles in 0.5° steps from φ = −35°, the cycle's default
+//! 513 nodes, flooded domains) against a run on 2049 nodes with the same steps. Differences
+//! within four times the transient solver's film tolerance (1e-4 of the minimum film, for
+//! each run) are the solvers' algebraic error and are not counted; the estimate must bound
+//! the rest at ≥ 90 % of the films, at least 41 of them counted, with a median ratio to the
+//! difference in [1.5, 12]. Measured: it bounds all 43 counted films (the 41 minimum films
+//! and 2 central films; the other central films differ by less than the floor), median ratio
+//! 3.37, near the 3.2 of a second-order scheme in its asymptotic range. On 257 nodes against
+//! 1025 the central film's estimate (from 129 nodes) misses 17 of its 21 counted films: 129
+//! nodes are not in the asymptotic range.
 
 use cycle::{CycleOptions, run_history};
 use ehl::{Lubricant, TransientOptions};
@@ -32,9 +37,12 @@ fn run(nodes: usize, estimate: bool) -> cycle::CycleResult {
 
 #[test]
 fn the_estimate_bounds_the_error_against_a_finer_grid() {
-    let coarse = run(257, true);
-    let fine = run(1025, false);
+    let coarse = run(513, true);
+    let fine = run(2049, false);
     assert_eq!(coarse.rows.len(), fine.rows.len());
+    // Each run's films are converged to its film tolerance (a fraction of the minimum film):
+    // twice it for the two runs, and a factor 2 of margin.
+    let floor = 4.0 * TransientOptions::default().multigrid.film_tolerance;
     let mut ratios = Vec::new();
     let mut bounded = 0;
     let mut total = 0;
@@ -48,20 +56,24 @@ fn the_estimate_bounds_the_error_against_a_finer_grid() {
                 (c.transient.h_central - f.transient.h_central).abs(),
             ),
         ] {
+            // Differences within the two runs' film tolerances are the solvers' algebraic
+            // error, not the grid's: they are not counted.
+            if actual <= floor * f.transient.h_min {
+                continue;
+            }
             total += 1;
             if est >= actual {
                 bounded += 1;
             }
-            if actual > 0.0 {
-                ratios.push(est / actual);
-            }
+            ratios.push(est / actual);
         }
     }
     ratios.sort_by(f64::total_cmp);
     let median = ratios[ratios.len() / 2];
     eprintln!(
-        "the estimate bounds the error at {bounded} of {total} films; median estimate / error {median:.2}"
+        "the estimate bounds the error at {bounded} of {total} films above the solvers' tolerance; median estimate / error {median:.2}"
     );
+    assert!(total >= 41, "{total} films above the solvers' tolerance");
     assert!(
         bounded as f64 >= 0.9 * total as f64,
         "the estimate bounds the error at {bounded} of {total} films"

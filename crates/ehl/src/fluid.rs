@@ -27,6 +27,8 @@ pub struct FluidState {
     pub d_rho_dp: f64,
     /// Viscosity ratio `η̄ = η/η₀`.
     pub eta: f64,
+    /// `ln η̄` (finite where `η̄` overflows).
+    pub ln_eta: f64,
     /// `d ln η̄/dp` (1/Pa).
     pub d_ln_eta_dp: f64,
     /// Flow factor `φ` multiplying the Newtonian Poiseuille flow (1 for a Newtonian fluid).
@@ -56,6 +58,7 @@ impl Fluid for Rheology {
             rho: self.rho_ratio(p),
             d_rho_dp: self.d_rho_dp(p),
             eta: self.eta_ratio(p),
+            ln_eta: self.ln_eta_ratio(p),
             d_ln_eta_dp: self.d_ln_eta_dp(p),
             flow: 1.0,
             d_ln_flow_dp: 0.0,

@@ -183,19 +183,18 @@ fn hard_corner_converges_at_4097() {
     assert_eq!(ok, 9);
 }
 
-/// The watchdog goes on past its steps while they converge fast. At M = 200, L = 30 on 513
-/// nodes the first Newton step is cut to a quarter. From the full step, the watchdog's steps
-/// reduce the merit by the ratios 0.93, 0.81, 0.61, 0.52 and 0.38. After its fifth step the
-/// merit is still 2.5 times the line search's. The sixth step (ratio 0.22) takes it below,
-/// and the state is kept. A watchdog stopped at five steps (`watchdog_fast_steps = 0`) is
-/// dropped there instead, and the solve goes back to the line search's state. That happens
-/// five times in a row, and the solve takes 39 Newton steps, the watchdog's counted.
+/// The watchdog goes on past its steps while they converge fast. At M = 50, L = 30 on 2049
+/// nodes the line search cuts the first Newton step to a sixteenth; from the full step the
+/// watchdog takes six steps, one past its five, while each at least halves the merit, and the
+/// state is kept. A watchdog stopped at five steps (`watchdog_fast_steps = 0`) is dropped there
+/// instead, and the solve goes back to the line search's state. Measured: 9 Newton steps, the
+/// watchdog's counted, against 14 with the watchdog stopped.
 #[test]
 fn the_watchdog_goes_on_while_it_converges_fast() {
-    let (c, lub) = case(200.0, 30.0);
+    let (c, lub) = case(50.0, 30.0);
     let run = |fast: usize| {
         let mut opts = SteadyOptions::default()
-            .with_nodes(513)
+            .with_nodes(2049)
             .with_solver(Solver::Multigrid);
         opts.multigrid.watchdog_fast_steps = fast;
         let s = ehl::solve_steady(&c, &lub, &opts).expect("converges");
@@ -209,7 +208,7 @@ fn the_watchdog_goes_on_while_it_converges_fast() {
     let stopped = run(0);
     let total = |s: &SteadySolution| s.info.iterations + s.info.watchdog_steps;
     eprintln!(
-        "M = 200, L = 30, N = 513: {} Newton steps (first step t = {}, its watchdog {} steps, kept {}); {} with the watchdog stopped at {limit}",
+        "M = 50, L = 30, N = 2049: {} Newton steps (first step t = {}, its watchdog {} steps, kept {}); {} with the watchdog stopped at {limit}",
         total(&s),
         first.step_length,
         first.watchdog_steps,
@@ -219,8 +218,8 @@ fn the_watchdog_goes_on_while_it_converges_fast() {
     assert!(first.step_length < 1.0);
     assert!(first.watchdog_steps > limit && first.watchdog_steps <= limit + fast);
     assert!(first.watchdog_kept);
-    assert!(total(&s) <= 12);
-    assert!(total(&stopped) >= 30);
+    assert!(total(&s) <= 10);
+    assert!(total(&stopped) >= 13);
     assert!(
         stopped
             .info
@@ -255,6 +254,21 @@ fn grid_study(m: f64, l: f64, ns: &[usize]) -> (Vec<f64>, Vec<f64>) {
     (hc, hm)
 }
 
+/// A change of the minimum film below which it counts as settled on a grid sequence, relative
+/// to the film. Below it the minimum film's changes follow where the outlet constriction falls
+/// between the nodes rather than a trend in the grid.
+const MIN_FILM_SETTLED: f64 = 5e-4;
+
+/// Whether the minimum film settles over a grid sequence: on every three consecutive grids
+/// its last change is below `tol` of the film, or has the sign of the one before and is
+/// smaller by at least `2^order`.
+fn settles(f: &[f64], order: f64, tol: f64) -> bool {
+    f.windows(3).all(|w| {
+        let (d1, d2) = (w[1] - w[0], w[2] - w[1]);
+        d2.abs() <= tol * w[2].abs() || (d1 * d2 > 0.0 && d2.abs() <= d1.abs() * 0.5f64.powf(order))
+    })
+}
+
 fn monotone(f: &[f64]) -> bool {
     let d: Vec<f64> = f.windows(2).map(|w| w[1] - w[0]).collect();
     d.iter().all(|&x| x > 0.0) || d.iter().all(|&x| x < 0.0)
@@ -262,22 +276,23 @@ fn monotone(f: &[f64]) -> bool {
 
 /// Hard cells of the map — the isoviscous high-load corner M = 1000, L = 0, the
 /// piezoviscous M = 200, L = 10 and the cam regime's M = 2, L = 25 — and the textbook
-/// M = 20, L = 10: over a grid sequence the central and the minimum film change
-/// monotonically, and the observed order of the central film is that of the second-order
-/// discretisation, p ∈ [1.6, 2.4]. The minimum film sits at the outlet constriction and
-/// converges less regularly: its differences must shrink at least as fast as order 1.3.
-/// Measured (films in Moes units):
-/// - M = 1000, L = 0, N = 4097 / 8193 / 16385: h_c 0.60976 / 0.62249 / 0.62542, order 2.12
-///   (Moes' formula: 0.658); h_min 0.49062 / 0.49853 / 0.49893, order 4.3. (At 2049 and
-///   4097 nodes the grid does not resolve the inlet by the 16-interval test; at 32769, not
-///   in the test, h_c 0.62613 continues at order 2.05 while h_min goes back to 0.49867, the
-///   same to 1e-7 at a tolerance 1000× tighter, so the minimum film's wobble is the
-///   discretisation's, not the solver's.)
-/// - M = 200, L = 10, N = 1025 / 2049 / 4097: h_c 3.89083 / 3.98050 / 4.00306, order 1.99;
-///   h_min order 2.00.
-/// - M = 2, L = 25, N = 1025 / 2049 / 4097: h_c 11.33291 / 11.33927 / 11.34088, order 1.99;
-///   h_min order 1.91.
-/// - M = 20, L = 10, N = 513 / 1025 / 2049 / 4097: h_c orders 1.99, 1.99; h_min 1.78, 1.45.
+/// M = 20, L = 10: over a grid sequence the central film changes monotonically at the
+/// observed order of the second-order discretisation, p ∈ [1.6, 2.4]. The minimum film sits
+/// at the outlet constriction and, with the logarithmic face coefficient, is within a few
+/// 1e-4 of its limit from the coarsest grid on, where the position of the constriction
+/// between the nodes sets its last digits: it must settle ([`settles`]: each change below
+/// [`MIN_FILM_SETTLED`] of the film, or shrinking at order ≥ 1.3). Measured (films in Moes
+/// units):
+/// - M = 1000, L = 0, N = 4097 / 8193 / 16385: h_c 0.61330 / 0.62331 / 0.62562, order 2.12
+///   (Moes' formula: 0.658); h_min 0.49331 / 0.49917 / 0.49909, the last change 1.6e-4 of
+///   the film. (At 2049 and 4097 nodes the grid does not resolve the inlet by the 16-interval
+///   test.)
+/// - M = 200, L = 10, N = 1025 / 2049 / 4097: h_c 3.95719 / 3.99690 / 4.00714, order 1.96;
+///   h_min 2.99420 / 3.00013 / 2.99972, the last change 1.4e-4.
+/// - M = 2, L = 25, N = 1025 / 2049 / 4097: h_c 11.33807 / 11.34064 / 11.34129, order 2.01;
+///   h_min order 2.18.
+/// - M = 20, L = 10, N = 513 / 1025 / 2049 / 4097: h_c orders 1.99, 1.99; h_min 3.97151 /
+///   3.97227 / 3.97246 / 3.97253, orders 2.00, 1.55.
 #[test]
 fn films_converge_at_second_order_on_hard_cells() {
     for (m, l, ns) in [
@@ -288,34 +303,33 @@ fn films_converge_at_second_order_on_hard_cells() {
     ] {
         let (hc, hm) = grid_study(m, l, ns);
         assert!(monotone(&hc), "M = {m}, L = {l}: h_c {hc:?}");
-        assert!(monotone(&hm), "M = {m}, L = {l}: h_min {hm:?}");
         for p in orders(&hc) {
             assert!(
                 (1.6..2.4).contains(&p),
                 "M = {m}, L = {l}: order of h_c {p}"
             );
         }
-        // The minimum film sits at the outlet constriction and converges less regularly:
-        // its differences must shrink at least as fast as order 1.3 (no upper bound: at
-        // M = 1000 it reaches its limit early).
-        for p in orders(&hm) {
-            assert!(p > 1.3, "M = {m}, L = {l}: order of h_min {p}");
-        }
+        assert!(
+            settles(&hm, 1.3, MIN_FILM_SETTLED),
+            "M = {m}, L = {l}: h_min {hm:?}"
+        );
     }
 }
 
 /// The middle of the map, M = 5 … 100 × L = 0 … 30 (35 cells), on 513 / 1025 / 2049 nodes:
 /// in every cell the central film changes monotonically at an observed order within
 /// [1.8, 2.3] of the second-order discretisation; where the viscosity is piezoviscous
-/// (L ≥ 5) the minimum film changes monotonically too, its differences shrinking at least as
-/// fast as order 1.2. Measured (`cargo run --release -p ehl --example film_order_map --
-/// 513,1025,2049 ms=5,10,20,50,100`): central-film orders 1.98 … 2.16; minimum-film orders
-/// 1.34 … 2.24 at L ≥ 5 (at L = 0 the minimum film is not monotone at M = 50 and 100).
-/// Lighter loads converge less regularly (`docs/steady.md`, "Grid convergence of the films
-/// over the map").
+/// (L ≥ 5) the minimum film settles ([`settles`]: each change below [`MIN_FILM_SETTLED`] of
+/// the film, or shrinking at order ≥ 1.2). Measured (`cargo run --release -p ehl --example
+/// film_order_map -- 513,1025,2049 ms=5,10,20,50,100`, and this test's output):
+/// central-film orders 1.93 … 2.16; the minimum film's change from 1025 to 2049 nodes at
+/// most 8.3e-4 of the film (M = 100, L = 5, where it shrinks at order 3.3) and at most
+/// 2.9e-4 in the cells where it does not shrink regularly (M = 50, L = 10; M = 100, L = 15).
+/// At L = 0 the minimum film is not monotone at M = 50 and 100. Lighter loads converge less
+/// regularly (`docs/steady.md`, "Grid convergence of the films over the map").
 #[test]
 fn films_converge_at_second_order_across_the_middle_of_the_map() {
-    let mut worst = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
+    let mut worst = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
     for m in [5.0, 10.0, 20.0, 50.0, 100.0] {
         for l in MAP_L {
             let (hc, hm) = grid_study(m, l, &[513, 1025, 2049]);
@@ -327,25 +341,26 @@ fn films_converge_at_second_order_across_the_middle_of_the_map() {
             );
             worst = (worst.0.min(p), worst.1.max(p), worst.2);
             if l > 0.0 {
-                assert!(monotone(&hm), "M = {m}, L = {l}: h_min {hm:?}");
-                let q = orders(&hm)[0];
-                assert!(q > 1.2, "M = {m}, L = {l}: order of h_min {q}");
-                worst.2 = worst.2.min(q);
+                assert!(
+                    settles(&hm, 1.2, MIN_FILM_SETTLED),
+                    "M = {m}, L = {l}: h_min {hm:?}"
+                );
+                worst.2 = worst.2.max(((hm[2] - hm[1]) / hm[2]).abs());
             }
         }
     }
     eprintln!(
-        "h_c orders {:.2} … {:.2}; least h_min order (L ≥ 5) {:.2}",
+        "h_c orders {:.2} … {:.2}; largest last change of h_min {:.1e} of the film",
         worst.0, worst.1, worst.2
     );
 }
 
 /// The solver's behaviour on the textbook case M = 20, L = 10 at N = 1025 (6 grids, FMG
-/// start). Measured: 4 Newton steps on the finest grid, 7 multigrid cycles (FGMRES
-/// iterations) in all, 103 work units (one FFT deflection on the finest grid each, FMG start
-/// included), a geometric-mean residual reduction of 0.0089 per Newton step and a film error
-/// estimate of 2.3e-7 (tolerance 1e-6); the residual after each Newton step 6.6e-4, 1.8e-6,
-/// 3.6e-8, 4.6e-10. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 150 work units,
+/// start). Measured: 3 Newton steps on the finest grid, 4 multigrid cycles (FGMRES
+/// iterations) in all, 71 work units (one FFT deflection on the finest grid each, FMG start
+/// included), a geometric-mean residual reduction of 2.1e-4 per Newton step and a film error
+/// estimate of 4.5e-10 (tolerance 1e-6); the residual after each Newton step 4.6e-4, 9.6e-8,
+/// 2.1e-11. Pinned with margins: ≤ 6 Newton steps, ≤ 10 cycles, ≤ 150 work units,
 /// a mean reduction ≤ 0.05 per Newton step, every step after the first reducing the
 /// residual at least tenfold, and the film error estimate below the film tolerance.
 #[test]

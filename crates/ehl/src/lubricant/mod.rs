@@ -157,6 +157,16 @@ impl Rheology {
     }
 
     #[inline]
+    pub fn ln_eta_ratio(&self, p: f64) -> f64 {
+        let p = p.max(0.0);
+        match self.visc {
+            ViscLaw::Constant => 0.0,
+            ViscLaw::Barus { alpha } => alpha * p,
+            ViscLaw::Roelands { a, z } => a * ((1.0 + p / roelands::P0).powf(z) - 1.0),
+        }
+    }
+
+    #[inline]
     pub fn rho_ratio(&self, p: f64) -> f64 {
         match self.density {
             Density::Incompressible => 1.0,

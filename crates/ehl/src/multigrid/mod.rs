@@ -1472,8 +1472,8 @@ impl Hierarchy {
         p_save.copy_from_slice(&lv.p);
         let try_node = |lv: &mut Level, i: usize| -> bool {
             let r = lv.residual_at(i, c);
-            let em = 0.5 * (lv.eps[i] + lv.eps[i - 1]);
-            let ep = 0.5 * (lv.eps[i] + lv.eps[i + 1]);
+            let em = lv.face(i, i - 1).0;
+            let ep = lv.face(i, i + 1).0;
             let a = -(em + ep) / dx2;
             if r < 0.0 && a < 0.0 {
                 lv.p[i] = r / a;

@@ -11,8 +11,9 @@
 //! the rest is local). From the operator of [`super::reynolds`]:
 //!
 //! - Poiseuille: the tridiagonal `(ε_{i−½}, −ε_{i−½} − ε_{i+½}, ε_{i+½})/Δ²` in `loc`, and through
-//!   `∂ε_m = ε_P,m δP_m + ε_H,m δH_m` the terms
-//!   `[(P_{i+1} − 2P_i + P_{i−1}) ∂ε_i + (P_{i+1} − P_i) ∂ε_{i+1} − (P_i − P_{i−1}) ∂ε_{i−1}]/(2Δ²)`;
+//!   the face coefficients' derivatives in the nodes' `ln ε` ([`super::reynolds::face`]),
+//!   `∂ ln ε_m = (ln ε)_P,m δP_m + (ln ε)_H,m δH_m`, the terms
+//!   `[(P_{i+1} − P_i) ∂ε_{i+½} − (P_i − P_{i−1}) ∂ε_{i−½}]/Δ²`;
 //! - wedge: `−ū Σ_k (dir · w_k/Δ) (ρ̄′_m H_m δP_m + ρ̄_m δH_m)`, `m = i − dir·k` over the upwind
 //!   stencil; squeeze `−s (ρ̄′_i H_i δP_i + ρ̄_i δH_i)`.
 //!
@@ -20,9 +21,9 @@
 //! `Δ Σ' P_a(H_i)` adds `Σ_i Δ w_i P_a′(H_i) δH_i` (`w_i` the trapezoidal weights), which
 //! couples the load row to every pressure through the film as the Reynolds rows are.
 //!
-//! `ε_P = ∂ε/∂P` and `ε_H = ∂ε/∂H` come from the fluid ([`crate::fluid`]) through
-//! [`super::Level::update_fluid`]. Where ε vanishes (no film, or an overflowing viscosity) its
-//! derivatives are zero. A node held at `P = 0` (cavitated, its equation not asking for
+//! `(ln ε)_P` and `(ln ε)_H` come from the fluid ([`crate::fluid`]) through
+//! [`super::Level::update_fluid`]; they stay finite where ε underflows or the viscosity
+//! overflows. Where there is no film the face is closed and its derivatives are zero. A node held at `P = 0` (cavitated, its equation not asking for
 //! pressure) has the row `δP_i = 0` instead: its coefficients are zero here.
 //!
 //! [`Linearisation::apply`] evaluates the product of this Jacobian with a change `(v, w)` of
@@ -88,7 +89,8 @@ impl Linearisation {
         let dx = lv.dx;
         let inv2 = 1.0 / (dx * dx);
         // Slices of the grid's length, so that the stencils' indices need no checks.
-        let (p, eps, eps_p, eps_h) = (&lv.p[..n], &lv.eps[..n], &lv.eps_p[..n], &lv.eps_h[..n]);
+        let (p, eps, ln_eps) = (&lv.p[..n], &lv.eps[..n], &lv.ln_eps[..n]);
+        let (lp, lh) = (&lv.ln_eps_p[..n], &lv.ln_eps_h[..n]);
         let (d_rho, h, rho) = (&lv.d_rho[..n], &lv.h[..n], &lv.rho[..n]);
         let (gs, locs, held) = (&mut self.g[..n], &mut self.loc[..n], &self.held[..n]);
         self.rough = c.asperity.is_some();
@@ -106,21 +108,21 @@ impl Linearisation {
             let mut g = [0.0; 5];
             let mut loc = [0.0; 5];
             if !held[i] {
-                let ep = 0.5 * (eps[i] + eps[i + 1]);
-                let em = 0.5 * (eps[i] + eps[i - 1]);
-                // Coefficients of ∂ε_{i−1}, ∂ε_i, ∂ε_{i+1} in the Poiseuille derivative.
-                let ce = [
-                    -0.5 * (p[i] - p[i - 1]) * inv2,
-                    0.5 * (p[i + 1] - 2.0 * p[i] + p[i - 1]) * inv2,
-                    0.5 * (p[i + 1] - p[i]) * inv2,
-                ];
+                let (ep, ap_i, ap_j) =
+                    super::reynolds::face(eps[i], ln_eps[i], eps[i + 1], ln_eps[i + 1]);
+                let (em, am_i, am_j) =
+                    super::reynolds::face(eps[i], ln_eps[i], eps[i - 1], ln_eps[i - 1]);
+                let dpp = (p[i + 1] - p[i]) * inv2;
+                let dpm = (p[i] - p[i - 1]) * inv2;
+                // Coefficients of ∂ln ε_{i−1}, ∂ln ε_i, ∂ln ε_{i+1} in the Poiseuille derivative.
+                let ce = [-dpm * am_j, dpp * ap_i - dpm * am_i, dpp * ap_j];
                 loc[1] += em * inv2;
                 loc[2] -= (em + ep) * inv2;
                 loc[3] += ep * inv2;
                 for (o, cek) in ce.iter().enumerate() {
                     let m = i + o - 1;
-                    loc[o + 1] += cek * eps_p[m];
-                    g[o + 1] += cek * eps_h[m];
+                    loc[o + 1] += cek * lp[m];
+                    g[o + 1] += cek * lh[m];
                 }
                 if c.u != 0.0 {
                     let (w, dir) = upwind_weights(i, n, c.u, c.wedge);

@@ -1,7 +1,7 @@
 //! The discrete line-contact problem on one uniform grid, which every solver consumes.
 //!
 //! Unknowns: the interior pressures `P_1 … P_{N−2}` (`P_0 = P_{N−1} = 0`) and the film constant
-//! `H₀`. Equations (`docs/formulation.md` §7), in Hertzian units:
+//! `H₀`. Equations (`docs/formulation.md` §9), in Hertzian units:
 //!
 //! - Reynolds with cavitation, as a complementarity problem at every interior node:
 //!   `P_i ≥ 0`, `r_i = f_i − L_i(P) ≥ 0`... written with the residual `r_i = f_i − L_i(P)`:
@@ -81,10 +81,13 @@ pub(crate) struct Level {
     pub eps: Vec<f64>,
     /// `dρ̄/dP`.
     pub d_rho: Vec<f64>,
-    /// `∂ε/∂P` at fixed H.
-    pub eps_p: Vec<f64>,
-    /// `∂ε/∂H` at fixed P.
-    pub eps_h: Vec<f64>,
+    /// `ln ε`, finite where ε underflows or the viscosity overflows; −∞ where there is no
+    /// film (`H ≤ 0`).
+    pub ln_eps: Vec<f64>,
+    /// `∂ ln ε/∂P` at fixed H (zero where there is no film).
+    pub ln_eps_p: Vec<f64>,
+    /// `∂ ln ε/∂H` at fixed P (zero where there is no film).
+    pub ln_eps_h: Vec<f64>,
     /// Deflection `D = (1/π) K * P`.
     pub d: Vec<f64>,
     /// Right-hand side f of the Reynolds equation.
@@ -131,8 +134,9 @@ impl Level {
             eta: z(),
             eps: z(),
             d_rho: z(),
-            eps_p: z(),
-            eps_h: z(),
+            ln_eps: z(),
+            ln_eps_p: z(),
+            ln_eps_h: z(),
             d: z(),
             pa: z(),
             pa_h: z(),
@@ -265,10 +269,11 @@ impl Level {
         let n = self.n;
         let (p, h) = (&self.p[..n], &self.h[..n]);
         let (rho, eta, d_rho) = (&mut self.rho[..n], &mut self.eta[..n], &mut self.d_rho[..n]);
-        let (eps, eps_p, eps_h) = (
-            &mut self.eps[..n],
-            &mut self.eps_p[..n],
-            &mut self.eps_h[..n],
+        let eps = &mut self.eps[..n];
+        let (ln_eps, ln_eps_p, ln_eps_h) = (
+            &mut self.ln_eps[..n],
+            &mut self.ln_eps_p[..n],
+            &mut self.ln_eps_h[..n],
         );
         for i in 0..n {
             let hh = h[i].max(0.0);
@@ -277,16 +282,23 @@ impl Level {
             eta[i] = s.eta;
             d_rho[i] = s.d_rho_dp * c.p_h;
             let e = s.rho * s.flow * hh * hh * hh / (s.eta * c.lambda);
-            (eps[i], eps_p[i], eps_h[i]) = if e.is_finite() && e > 0.0 {
+            eps[i] = if e.is_finite() && e > 0.0 { e } else { 0.0 };
+            (ln_eps[i], ln_eps_p[i], ln_eps_h[i]) = if hh > 0.0 && s.flow > 0.0 {
                 (
-                    e,
-                    e * c.p_h * (s.d_rho_dp / s.rho - s.d_ln_eta_dp + s.d_ln_flow_dp),
-                    e * (3.0 / hh + s.d_ln_flow_dh * c.film_scale),
+                    (s.rho * s.flow / c.lambda).ln() + 3.0 * hh.ln() - s.ln_eta,
+                    c.p_h * (s.d_rho_dp / s.rho - s.d_ln_eta_dp + s.d_ln_flow_dp),
+                    3.0 / hh + s.d_ln_flow_dh * c.film_scale,
                 )
             } else {
-                (0.0, 0.0, 0.0)
+                (f64::NEG_INFINITY, 0.0, 0.0)
             };
         }
+    }
+
+    /// The face coefficient between nodes `i` and `j` and its derivatives in ln ε_i, ln ε_j.
+    #[inline]
+    pub fn face(&self, i: usize, j: usize) -> (f64, f64, f64) {
+        reynolds::face(self.eps[i], self.ln_eps[i], self.eps[j], self.ln_eps[j])
     }
 
     /// The generation of the fields: it changes whenever they are recomputed or the grid
@@ -299,7 +311,16 @@ impl Level {
     #[inline]
     pub fn operator_at(&self, i: usize, c: &Coefficients) -> f64 {
         reynolds::operator_at(
-            i, &self.p, &self.h, &self.rho, &self.eps, self.dx, c.u, c.squeeze, c.wedge,
+            i,
+            &self.p,
+            &self.h,
+            &self.rho,
+            &self.eps,
+            &self.ln_eps,
+            self.dx,
+            c.u,
+            c.squeeze,
+            c.wedge,
         )
     }
 
@@ -320,8 +341,8 @@ impl Level {
     /// scale of a relative residual.
     #[inline]
     pub fn term_scale(&self, i: usize, c: &Coefficients) -> f64 {
-        let em = 0.5 * (self.eps[i] + self.eps[i - 1]);
-        let ep = 0.5 * (self.eps[i] + self.eps[i + 1]);
+        let em = self.face(i, i - 1).0;
+        let ep = self.face(i, i + 1).0;
         let pois = (ep * (self.p[i + 1] - self.p[i]).abs()
             + em * (self.p[i] - self.p[i - 1]).abs())
             / (self.dx * self.dx);

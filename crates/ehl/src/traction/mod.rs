@@ -258,8 +258,10 @@ fn check_finite_positive(name: &'static str, v: &[f64]) -> Result<(), EhlError> 
 ///
 /// Fills `out` (resized to the profile, allocation-free once large enough) and returns the
 /// integrated forces. Refuses: arrays of different lengths or fewer than 3 nodes, a
-/// non-uniform or decreasing grid, a non-finite pressure, a non-positive or non-finite film
-/// or viscosity, non-finite speeds, a non-positive load.
+/// non-uniform or decreasing grid, a non-finite pressure, a non-positive or non-finite film,
+/// a non-positive viscosity, non-finite speeds, a non-positive load, and an infinite
+/// viscosity (an overflowing viscosity law) where the surfaces slide and the rheology has no
+/// limiting shear stress.
 pub fn film_traction<R: ShearRheology + ?Sized>(
     profile: &FilmProfile<'_>,
     conditions: &TractionConditions,
@@ -300,7 +302,13 @@ pub fn film_traction<R: ShearRheology + ?Sized>(
         }
     }
     check_finite_positive("h", h)?;
-    check_finite_positive("eta", eta)?;
+    // An infinite viscosity is a law that overflows double precision (Barus' at an outlet
+    // spike): it transmits no Couette stress without sliding and the limiting stress with it.
+    for &v in eta {
+        if v.is_nan() || v <= 0.0 {
+            return Err(EhlError::invalid("eta", v, "> 0 at every node (Pa s)"));
+        }
+    }
     let TractionConditions {
         sliding_speed: u_s,
         entrainment_speed: u_e,
@@ -356,7 +364,18 @@ pub fn film_traction<R: ShearRheology + ?Sized>(
         let wgt = if i == 0 || i == n - 1 { 0.5 } else { 1.0 };
         let (pi, hi, ei, gi) = (p[i], h[i], eta[i], out.dp_dx[i]);
         let theta = out.fill[i];
-        let tau_m = rheology.mid_plane_stress(ei, u_s, hi, gi, pi);
+        let tau_m = if u_s == 0.0 {
+            0.0
+        } else {
+            rheology.mid_plane_stress(ei, u_s, hi, gi, pi)
+        };
+        if !tau_m.is_finite() {
+            return Err(EhlError::invalid(
+                "eta",
+                ei,
+                "finite where the surfaces slide, for a rheology without a limiting shear stress",
+            ));
+        }
         let cap = rheology.stress_cap(pi);
         let tau_c = theta * tau_m;
         let poiseuille = 0.5 * hi * gi;
@@ -392,6 +411,7 @@ pub fn film_traction<R: ShearRheology + ?Sized>(
 
 #[cfg(test)]
 mod tests {
+    use super::limiting_shear::LimitingShear;
     use super::newtonian::Newtonian;
     use super::*;
 
@@ -591,6 +611,46 @@ mod tests {
             ShearModel::LimitedNewtonian(ln).shear_stress(1e6, rate, p),
             ln.limit(p)
         );
+    }
+
+    /// A viscosity that overflows (`η = ∞` at one node, as Barus' law gives at a high outlet
+    /// spike): without sliding no Couette stress, so the forces are those of the finite
+    /// profile with that node's viscosity replaced (the Poiseuille term does not involve η);
+    /// with sliding, the limiting shear stress at that node, and a refusal naming `eta` for
+    /// the Newtonian rheology, whose stress would be infinite.
+    #[test]
+    fn an_infinite_viscosity_transmits_the_limit_or_nothing() {
+        let x = grid(9, 0.0, 1e-3);
+        let p: Vec<f64> = (0..9).map(|i| 1e8 * (1.0 + i as f64)).collect();
+        let h = vec![1e-6; 9];
+        let mut eta = vec![0.1; 9];
+        let mut finite = eta.clone();
+        eta[4] = f64::INFINITY;
+        finite[4] = 1e300;
+        let rolling = TractionConditions {
+            sliding_speed: 0.0,
+            entrainment_speed: 1.0,
+            load_per_length: 1e5,
+        };
+        let lim = LimitingShear::with_defaults(Newtonian);
+        let mut out = TractionProfile::new();
+        fn prof<'a>(x: &'a [f64], p: &'a [f64], h: &'a [f64], e: &'a [f64]) -> FilmProfile<'a> {
+            FilmProfile { x, p, h, eta: e }
+        }
+        let a = film_traction(&prof(&x, &p, &h, &eta), &rolling, &lim, &mut out).unwrap();
+        let b = film_traction(&prof(&x, &p, &h, &finite), &rolling, &lim, &mut out).unwrap();
+        assert_eq!(a.couette_n_per_m, 0.0);
+        assert_eq!(a.poiseuille_n_per_m, b.poiseuille_n_per_m);
+        let sliding = TractionConditions {
+            sliding_speed: 1.0,
+            ..rolling
+        };
+        let a = film_traction(&prof(&x, &p, &h, &eta), &sliding, &lim, &mut out).unwrap();
+        assert_eq!(out.tau_couette[4], lim.limit(p[4]));
+        let b = film_traction(&prof(&x, &p, &h, &finite), &sliding, &lim, &mut out).unwrap();
+        assert_eq!(a.couette_n_per_m, b.couette_n_per_m);
+        let e = film_traction(&prof(&x, &p, &h, &eta), &sliding, &Newtonian, &mut out).unwrap_err();
+        assert!(e.to_string().contains("eta = inf"), "{e}");
     }
 
     #[test]
