@@ -10,8 +10,9 @@
 //!
 //! # Estimates (measured on the development machine, `docs/reliability.md`)
 //! - EHL solver state: [`BYTES_PER_NODE`] per finest-grid node, all grid levels, the FFT
-//!   deflection and the line relaxation included (peak RSS of `camehl steady` and `camehl
-//!   transient` grows by 0.97 KiB per node from 65 537 to 262 145 nodes); a dense Newton
+//!   deflection and the line relaxation included (peak RSS of `camehl steady` grows by
+//!   1.40 KiB per node from 65 537 to 262 145 nodes and of `camehl transient` by 2.73 KiB, so
+//!   the estimate is low by those factors); a dense Newton
 //!   Jacobian, 8N² bytes, twice for its factorisation.
 //! - A kept profile (x, p, h): 24 bytes per node and level, and 16 more while its `.npy` files
 //!   are rendered.

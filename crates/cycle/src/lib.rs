@@ -171,12 +171,13 @@ pub struct SteadyFailure {
 }
 
 /// Default cam-angle step (deg): with [`DEFAULT_NODES`], the paper's transient minimum films
-/// are within 2.0 % (flat) and 1.7 % (roller) at every angle, 0.3 % and 0.2 % in the median,
-/// of a run with four times the grid intervals, half the step and flooded domains twice as
-/// wide (`docs/cycle.md`, the convergence study).
+/// are within 0.95 % (flat) and 1.2 % (roller) at every angle, 0.08 % and 0.03 % in the
+/// median, of a run with four times the grid intervals, half the step and of the sub-steps
+/// and flooded domains twice as wide (`docs/cycle.md`, the convergence study).
 pub const DEFAULT_STEP_DEG: f64 = 0.5;
-/// Default grid nodes: with [`DEFAULT_STEP_DEG`] (the figures there); 257 nodes miss the
-/// reference by up to 5.6 % (flat, `docs/cycle.md`, the convergence study).
+/// Default grid nodes: with [`DEFAULT_STEP_DEG`] (the figures there). 257 nodes are within
+/// 1.8 % (flat); 513 keep the error estimate's companion run at 257 nodes, where the central
+/// film is in its asymptotic range (`docs/cycle.md`, the convergence study).
 pub const DEFAULT_NODES: usize = 513;
 
 impl Default for CycleOptions {

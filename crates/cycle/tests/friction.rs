@@ -105,7 +105,7 @@ fn flat_follower_energy_balance() {
     assert!(work > 0.0);
     assert!((torque / work - 1.0).abs() < 1e-9, "{torque} vs {work}");
     // The revolution's viscous + boundary energy is the same integral (the rows' ends carry
-    // the force of the first and last loaded angle over half a step more: 2 % here).
+    // the force of the first and last loaded angle over half a step more: 1.3 % here).
     let rev_vb = rev.viscous_j + rev.boundary_j;
     assert!((rev_vb / torque - 1.0).abs() < 0.05, "{rev_vb} vs {torque}");
 }

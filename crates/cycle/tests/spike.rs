@@ -27,10 +27,10 @@ fn roughness(steps: &[StepResult]) -> f64 {
     d.iter().sum::<f64>() / d.len() as f64
 }
 
-/// Measured: 1019 Newton steps with the spike followed, 1275 without (−20 %; the test asks
-/// for 12 %); the spike's height jumps by a mean 0.35 p_H from level to level against 0.70
-/// (the test asks for at most 0.6 of it); the minimum films differ by at most 5.8e-4 of
-/// themselves, against this grid's discretisation error of up to 5e-3 (h_min of the
+/// Measured: 1021 Newton steps with the spike followed, 1241 without (−18 %; the test asks
+/// for 12 %); the spike's height jumps by a mean 0.31 p_H from level to level against 0.75
+/// (the test asks for at most 0.6 of it); the minimum films differ by at most 1.9e-4 of
+/// themselves, against this grid's discretisation error of up to 1.2e-3 (h_min of the
 /// 4097-node run; the test asks for 1e-3).
 #[test]
 fn following_the_spike_cuts_the_newton_steps_of_the_flat_history() {
@@ -54,12 +54,12 @@ fn following_the_spike_cuts_the_newton_steps_of_the_flat_history() {
 }
 
 /// At the end of the roller's event the contact shrinks fast: on 4097 nodes the outlet spike
-/// moves 2–3 spacings a sub-step, and the grid and the start follow it
+/// moves 1.5–3.6 spacings a sub-step, and the grid and the start follow it
 /// (`transient/spike.rs`, `MAX_MOVE`). The event's last twelve levels, started from the
 /// steady film at the first of them: every level converges, and the solves of the last level
-/// (11 sub-steps) take at most 12 Newton steps on average. Measured: 97 Newton steps over the
-/// 11 solves; with the spike followed only while it moves at most 2 spacings a step, a level
-/// of the twelve does not converge.
+/// (11 sub-steps) take at most 12 Newton steps on average. Measured: 92 Newton steps over the
+/// 11 solves; with the spike followed only while it moves at most 2 spacings a step, every
+/// level of the twelve converges too, the last in 81 Newton steps.
 #[test]
 fn the_spike_is_followed_where_the_contact_shrinks_fast() {
     let levels = history(FollowerKind::Roller);

@@ -18,8 +18,8 @@ fn run(levels: &[TimeLevel], settle: bool) -> (usize, Vec<f64>) {
     (steps, run.steps.iter().map(|s| s.h_min).collect())
 }
 
-/// At 257 nodes the tails cut the Newton steps of the history by 17 % (1090 → 903 in all;
-/// 4.53 → 3.75 a level in `BENCHMARKS.md`); the test asks for at least 10 %. The films agree
+/// At 257 nodes the tails cut the Newton steps of the history by 18 % (1095 → 901 in all;
+/// 4.55 → 3.74 a level in `BENCHMARKS.md`); the test asks for at least 10 %. The films agree
 /// to the levels' film tolerance (1e-4 of the minimum film) with a margin of 2 for the two
 /// runs' errors.
 #[test]

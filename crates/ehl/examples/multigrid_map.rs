@@ -82,6 +82,7 @@ fn main() {
             "pre" => opts.multigrid.pre_sweeps = v.parse().expect("count"),
             "post" => opts.multigrid.post_sweeps = v.parse().expect("count"),
             "reuse" => opts.multigrid.preconditioner_reuse = v.parse().expect("number"),
+            "tails" => opts.multigrid.settle_tails = v != "0",
             _ => panic!("unknown option {k}"),
         }
     }

@@ -15,7 +15,8 @@
 //! the minimum converges smoothly under refinement instead of jumping with the alignment of
 //! the nodes. Elsewhere the nodal minimum is reported: where the film has a constriction the
 //! grid does not resolve, the parabola through a thin node between two thick ones dips far
-//! below zero (on 129 nodes a positive nodal film of 4.8e-9 m gave -4.4e-8 m).
+//! below zero (a positive nodal film of 4.8e-9 m between two thick nodes gives a vertex at
+//! -4.4e-8 m: `an_unresolved_constriction_gives_the_nodal_minimum`).
 
 /// Film and pressure extremes of one profile (in the units of the arrays given).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -172,11 +173,10 @@ mod tests {
             .collect()
     }
 
-    /// The three nodes around the minimum of `camehl steady --load-per-length
-    /// 164277.03815824966 --radius 0.029722723970856003 --speed=4.045640066302588 --eta0
-    /// 0.0030038879676340486 --alpha 0 --e-prime 5375560478.844104 --viscosity roelands
-    /// --nodes 129` (X = 0.9375, 0.984375, 1.03125): the parabola through them has its vertex
-    /// at -4.4e-8 m, below zero; the minimum reported is the nodal one.
+    /// Three nodes around an unresolved constriction on a 129-node grid (X = 0.9375,
+    /// 0.984375, 1.03125; a thin node of 4.8e-9 m between two thick ones): the parabola
+    /// through them has its vertex at -4.4e-8 m, below zero; the minimum reported is the
+    /// nodal one.
     #[test]
     fn an_unresolved_constriction_gives_the_nodal_minimum() {
         let x = [0.890625, 0.9375, 0.984375, 1.03125, 1.078125];
@@ -389,9 +389,9 @@ pub const RESOLUTION_MIN_HERTZ: f64 = 16.0;
 
 /// Least intervals across the inlet length `√(2H)`. Measured with `camehl steady` (central
 /// film against the same contact on 2049 nodes): the error falls roughly as the inverse
-/// square of this count, and from 16 intervals on it is within 2.5 % on the cases tried
-/// (M = 1 … 200, L = 0 … 11; `docs/reliability.md`), while 4 intervals lose 15–40 % and 2
-/// lose 90 %.
+/// square of this count, and from 16 intervals on it is within 1 % on the cases tried
+/// (M = 1 … 200, L = 0 … 11; `docs/reliability.md`), while 4 intervals lose 1–20 % and
+/// 1–1.5 lose 60–68 %.
 pub const RESOLUTION_MIN_INLET: f64 = 16.0;
 
 /// The resolution of a grid of `nodes` nodes on `domain` (half-widths) for a contact whose
@@ -428,7 +428,7 @@ mod resolution_tests {
     /// The under-resolved contact (`--load-per-length 2106.97 --radius 0.256367
     /// --speed=-0.0023035 --eta0 0.00063425 --alpha 1.2124e-8 --e-prime 4.5359e9 --viscosity
     /// constant`): Moes' central film H = 0.0139 on the domain [-1.5, 4.5]. Its central film
-    /// is 0.048x Moes on 65 nodes, 0.80x on 129 and 0.97x on 1025 (as on 2049).
+    /// is 0.35x Moes on 65 nodes, 0.84x on 129 and 0.97x on 1025 (as on 2049).
     #[test]
     fn the_under_resolved_example_is_flagged_until_it_converges() {
         let h = 0.0139;

@@ -34,10 +34,11 @@ pub enum EhlError {
     /// Barus): at high Moes L on a fine grid the outlet pressure spike, a one-node feature
     /// whose height grows with the grid, reaches pressures no floating-point viscosity holds.
     /// The flow coefficient there is zero, as it is to double precision wherever `αp`
-    /// exceeds about 700, so the overflow does not change the equations; what failed is the
-    /// iteration's path to a spike that high. On the Moes map's cells that stop so (M = 50
-    /// and 100 at L = 30 on 65537 nodes) the films are converged on coarser grids
-    /// (`docs/steady.md`).
+    /// exceeds about 700, and its logarithm and the face coefficients next to it stay finite,
+    /// so the overflow does not change the equations; what failed is the iteration's path to
+    /// a spike that high. No cell of the Moes map stops so up to 65537 nodes (M ≤ 200,
+    /// `docs/steady.md`); M = 50, L = 30 converges there with one node of overflowing
+    /// viscosity.
     #[error(
         "solver did not converge after {cycles} Newton steps: the viscosity overflows double precision where P >= {overflow_pressure:.3} p_H ({nodes} of the pressurised nodes; largest pressure P = {p_max:.3} p_H; an outlet pressure spike grows with the grid: solve on fewer nodes): residual {residual:.3e}, load error {load_error:.3e}"
     )]

@@ -474,7 +474,8 @@ pub(crate) mod tests {
 
     /// The analytic Jacobian against central differences of the whole discrete operator, for
     /// every lubricant law, both wedge orders, both flow directions and with a squeeze term
-    /// (tolerance 1e-5 relative, row-wise and entry-wise; measured ≤ 1e-7).
+    /// (tolerance 1e-5 relative, row-wise and entry-wise; measured 2.4e-8 row-wise and 6.5e-6
+    /// entry-wise).
     #[test]
     fn analytic_jacobian_matches_finite_differences() {
         let n = 41;

@@ -1,7 +1,7 @@
 //! FFT deflection against the O(N²) oracle (`elastic::direct`, the literal sum of paper
 //! Eq. 28) on random and on Hertzian pressures, N = 65 … 4097 (the unit tests in
 //! `elastic/fft.rs` cover small N). Tolerance: max |D_fft − D_direct| ≤ 1e-12 · max |D|
-//! (the FFT's rounding grows like ε log N; measured ≤ 2e-14 here).
+//! (the FFT's rounding grows like ε log N; measured ≤ 2.5e-14 here).
 
 use ehl::elastic::Deflection;
 use ehl::elastic::direct::DirectDeflection;

@@ -142,9 +142,9 @@ fn spans_the_range(s: &ehl::StepResult, r: f64) -> bool {
 /// time `b/u_e` the lubricant takes to cross a half-width, and the levels keep the steady
 /// rule's domain (as with an infinite threshold); with the threshold at 0 a level whose film
 /// grew in the step before spans the parabolic gap's whole range `R/4` on both sides (moved
-/// by under a spacing where the grid follows a spike). (With the threshold at 0 the levels
-/// alternate: the wide domain's film is 0.6 % thinner than the steady rule's, more than the
-/// growth of a step.)
+/// by under a spacing where the grid follows a spike). (With the threshold at 0 every level
+/// after the start is wide: the wide domain's central film is 0.6–0.7 % thinner than the
+/// steady rule's, about the growth of a step, and still grows from level to level.)
 #[test]
 fn the_growth_threshold_sets_the_wide_domain() {
     let (lub, ep) = (Lubricant::paper(), contact::paper_e_prime());

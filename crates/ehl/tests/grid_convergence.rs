@@ -7,10 +7,10 @@
 //! Both cases are solved by the Newton–multigrid solver, so the test also pins that it
 //! converges on every grid of the study. Figures as printed by
 //! `cargo test -p ehl --test grid_convergence -- --nocapture` (films in Moes units):
-//! - M = 5, L = 5 on 129 / 257 / 513 nodes: h_c 4.0336 / 4.1403 / 4.1668 (order
-//!   2.00), h_min 3.1058 / 3.1563 / 3.1684 (order 2.07).
-//! - M = 20, L = 10 (the textbook case) on 257 / 513 / 1025 nodes: h_c 5.1708 / 5.2464 /
-//!   5.2654 (order 2.00), h_min 3.8828 / 3.9465 / 3.9645 (order 1.83).
+//! - M = 5, L = 5 on 129 / 257 / 513 nodes: h_c 4.0901 / 4.1544 / 4.1704 (order
+//!   2.01), h_min 3.1565 / 3.1691 / 3.1716 (order 2.32).
+//! - M = 20, L = 10 (the textbook case) on 257 / 513 / 1025 nodes: h_c 5.2224 / 5.2593 /
+//!   5.2687 (order 1.98), h_min 3.9618 / 3.9715 / 3.9723 (order 3.67).
 //!
 //! Tolerances: observed order of h_c in [1.5, 2.6]; the Richardson-extrapolated h_c within
 //! 0.3 % of the finest value; the h_min differences shrink and the last is below 0.5 %

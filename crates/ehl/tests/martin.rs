@@ -7,14 +7,14 @@
 //! and the discretisation error like `Δ²` (second-order wedge). Measured at M = 1 (the
 //! ratio `h_min / h_Martin` for the given load):
 //!
-//! | inlet `x_a/ℓ` | Δ/ℓ = 0.084 | 0.042 | Richardson in Δ |
+//! | inlet `x_a/ℓ` | Δ/ℓ = 0.080 | 0.040 | Richardson in Δ |
 //! |---|---|---|---|
-//! | −20 | 0.99262 (0.045) | 0.99356 (0.0225) | 0.99387 |
-//! | −40 | 0.99411 | 0.99736 | 0.99844 |
-//! | −80 | 0.99544 | 0.99848 | 0.99949 |
+//! | −20 | 0.99358 (0.041) | 0.99381 (0.021) | 0.99389 |
+//! | −40 | 0.99630 | 0.99815 | 0.99877 |
+//! | −80 | 0.99789 | 0.99919 | 0.99962 |
 //!
-//! So one solve with the inlet at −40ℓ on 1025 nodes is within 0.3 % (tolerance 0.5 %), and
-//! Richardson extrapolation in Δ and then in `1/x_a²` reaches 0.02 % (tolerance 0.05 %).
+//! So one solve with the inlet at −40ℓ on 1025 nodes is within 0.2 % (tolerance 0.5 %), and
+//! Richardson extrapolation in Δ and then in `1/x_a²` reaches 0.01 % (tolerance 0.05 %).
 //! Every solve here uses the dense Newton solver (`Solver::Newton`), exact on its grid; the
 //! multigrid is checked against it on the same rigid problems in `newton_vs_multigrid.rs`.
 

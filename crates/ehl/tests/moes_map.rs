@@ -7,16 +7,16 @@
 //! Newton–multigrid solver):
 //! - In the elastic regime (M ≥ 5) Moes' fit is quoted to a few per cent of full numerical
 //!   solutions; our grid error at N = 513 is < 1 % (see `grid_convergence.rs`). Tolerance:
-//!   |H_c / H_Moes − 1| < 6 %. Measured: +1.5 % (M = 5, L = 5), +2.9 % (M = 20, L = 10).
+//!   |H_c / H_Moes − 1| < 6 %. Measured: +1.6 % (M = 5, L = 5), +3.1 % (M = 20, L = 10).
 //! - In the low-M, piezoviscous corner (M ≤ 1: the cam regime) Moes' formula is built on the
 //!   rigid-isoviscous asymptote `H_RI = 3/M`, 1.226× Martin's Reynolds-condition value
 //!   (`formulas::MOES_RI_OVER_MARTIN`); a solver with the Reynolds outlet condition is
-//!   expected up to ~20 % below it. Measured: 0.805 (M = 1, L = 10), 0.820 (M = 1, L = 15),
-//!   0.776 (M = 0.5, L = 20). Tolerance: the ratio in [0.72, 0.88], i.e. the Martin
+//!   expected up to ~20 % below it. Measured: 0.805 (M = 1, L = 10), 0.821 (M = 1, L = 15),
+//!   0.777 (M = 0.5, L = 20). Tolerance: the ratio in [0.72, 0.88], i.e. the Martin
 //!   correction 1/1.226 = 0.816 ± 8 %.
 //! - Pan & Hamrock's minimum-film fit (paper Eq. 26) covers W ≈ 1e-5…1e-3, U ≈ 1e-12…1e-9
 //!   (M ≳ 2); quoted scatter about 10 %. Tolerance: |h_min / h_PH − 1| < 20 % at M ≥ 5.
-//!   Measured: +5.4 % (M = 5, L = 5), +9.4 % (M = 20, L = 10).
+//!   Measured: +5.5 % (M = 5, L = 5), +10.0 % (M = 20, L = 10).
 
 mod common;
 use common::{check_solution, solve};

@@ -62,8 +62,8 @@ fn compare(m: f64, l: f64, visc: Viscosity, dens: Density, nodes: usize) -> (f64
 /// The tolerance of the agreement: both solvers stop at relative residual 1e-12; the
 /// difference of the two solutions is of the order of the residual times the condition of
 /// the discrete problem, the high-pressure zone being a first-kind integral equation
-/// (measured: ≤ 2.5e-8, at M = 5, L = 5 near the outlet spike; at a residual of 1e-10 it was
-/// 3e-7), far below the discretisation error (~1e-3 at these N).
+/// (measured: ≤ 1.2e-10, at M = 5, L = 5 near the outlet spike; at a residual of 1e-10 it is
+/// 4.2e-10), far below the discretisation error (~1e-3 at these N).
 const AGREE: f64 = 1e-7;
 
 #[test]

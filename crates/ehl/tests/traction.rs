@@ -10,13 +10,13 @@
 //!      `F_c = η u_s √(2R/h₀) ([I₁]_{x̄_a}^{x̄_e} + (1+x̄_e²) [I₂]_{x̄_e}^{x̄_b})`.
 //!
 //!    The discrete solution (Newton, 1025 nodes, second-order wedge, inlet at −40 film
-//!    lengths) and the traction's second-order differences agree with these to 0.07 %
-//!    (measured −0.066 % for F_p, +0.058 % for F_c; x̄_e = 0.47512, the discrete rupture node
-//!    at 0.4807): tolerance 0.2 %.
+//!    lengths) and the traction's second-order differences agree with these to 0.06 %
+//!    (measured −0.021 % for F_p, +0.056 % for F_c; x̄_e = 0.47512, the discrete rupture node
+//!    at 0.48055): tolerance 0.2 %.
 //! 2. A piezoviscous (Barus) EHL contact in sliding with the limiting shear stress: the film is
 //!    Newtonian-stiff in the Hertzian zone, so the traction there is `τ_L0 + Λ p`, and the
 //!    friction coefficient is about `Λ` (measured 0.0744 at w = 2e5 N/m, R = 20 mm,
-//!    u_e = 2 m/s, u_s = 4 m/s, the paper's oil; the capped zone is 1.63 b wide): above
+//!    u_e = 2 m/s, u_s = 4 m/s, the paper's oil; the capped zone is 1.61 b wide): above
 //!    0.95 Λ and below `Λ + τ_L0 ℓ/w` plus the uncapped inlet and outlet Couette traction.
 
 use ehl::contact::paper_e_prime;

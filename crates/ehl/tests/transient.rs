@@ -457,11 +457,11 @@ fn elastic_piezoviscous_pure_squeeze() {
 
 /// The Newton–multigrid solver per level (default) and dense Newton per level solve the same
 /// discrete equations at every level of the reversal history: their films agree to what the
-/// tolerances allow (measured: max relative difference 3.4e-6 in h_min and 5.3e-6 in h_c over
+/// tolerances allow (measured: max relative difference 5.4e-6 in h_min and 4.7e-6 in h_c over
 /// the 101 levels at N = 257; tolerance 1e-4). The multigrid solves the levels after the
 /// start from their warm starts on the finest grid alone in at most 8 Newton steps and 14
-/// V(1,1) cycles a level, 3 steps on average (measured with the transient options: 2–6
-/// steps, 2.48 on average, the most around the reversal; 2–8 cycles, 4.80 on average).
+/// V(1,1) cycles a level, 3 steps on average (measured with the transient options: 2–5
+/// steps, 2.67 on average, the most around the reversal; 3–10 cycles, 5.29 on average).
 #[test]
 fn multigrid_steps_agree_with_newton_steps() {
     let mg = reversal_with(100, 257, Solver::Multigrid);

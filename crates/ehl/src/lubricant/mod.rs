@@ -156,6 +156,8 @@ impl Rheology {
         }
     }
 
+    /// `ln(η/η₀)` at gauge pressure `p` (Pa): finite where [`Self::eta_ratio`] overflows,
+    /// clamped at `p = 0` as it is.
     #[inline]
     pub fn ln_eta_ratio(&self, p: f64) -> f64 {
         let p = p.max(0.0);

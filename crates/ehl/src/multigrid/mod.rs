@@ -121,9 +121,9 @@ pub struct MultigridOptions {
     /// Whether each Newton step first settles the pressure tails far from the contact where a
     /// dry node asks for pressure (`tail`). On for time levels ([`Self::transient`]), whose
     /// tails move from one level to the next; off for a steady solve from the full-multigrid
-    /// start, where it gains little and costs a cell: over the 4097-node Moes map it changes
-    /// the Newton steps of 6 of the 91 cells (5 fewer, 1 more), and at 16385 nodes
-    /// M = 20, L = 25 stops converging.
+    /// start, where it gains nothing: over the 4097-node Moes map it changes no cell's Newton
+    /// steps, and over the 16385-node map it adds one to five steps in 5 of the 91 cells
+    /// (`cargo run --release -p ehl --example multigrid_map -- 4097,16385 tails=1`).
     pub settle_tails: bool,
     /// Switch κ between Gauss–Seidel and distributive columns (`smoother`).
     pub switch: f64,
@@ -163,22 +163,22 @@ impl MultigridOptions {
     /// extrapolation of the previous levels: the residual and load tolerance 1e-6, the film
     /// tolerance 1e-4 of the minimum film, no nonlinear sweep before each Newton step (from a
     /// start this close it costs more than the Newton step it saves), V(1,1) cycles, and the
-    /// pressure tails settled before each Newton step (on the paper's flat history, 17 % fewer
-    /// Newton steps at 257 nodes and 12 % fewer multigrid cycles at 513; the films move by at
-    /// most 2.5e-5 of themselves).
+    /// pressure tails settled before each Newton step (on the paper's flat history, 18 % fewer
+    /// Newton steps at 257 nodes and 13 % fewer multigrid cycles at 513; the films move by at
+    /// most 1.6e-5 of themselves).
     /// Against a film tolerance of 1e-6, over the paper's flat and roller histories at
     /// 513 nodes and 0.5° of cam (241 levels each), the transient minimum and central films
-    /// differ by at most 2.0e-5 (flat) and 1.7e-5 (roller) of themselves (the discretisation
-    /// error of that grid is a median 0.1–0.3 %, `docs/cycle.md`), with 8 % (flat) and 6 %
+    /// differ by at most 1.9e-5 (flat) and 1.6e-5 (roller) of themselves (the discretisation
+    /// error of that grid is a median 0.03–0.08 %, `docs/cycle.md`), with 8 % (flat) and 5 %
     /// (roller) fewer multigrid cycles. The residual tolerance cannot follow: at 1e-4 a level
-    /// of the reversal history of the tests stops a step early with its film 0.6 % off (at
-    /// 1e-5, 3e-5). Against V(2,1) on the paper's histories at 257, 513 and 1025 nodes, the
-    /// Newton steps and cycles per level are the same within 2 % and the levels cost 18, 13
-    /// and 12 % less. The watchdog stops at its five steps (`watchdog_fast_steps = 0`): from
-    /// the close start of a level, going on while its steps converge fast changes the mean
-    /// Newton steps per level of the paper's histories by 1.5 % at most (513 … 4097 nodes,
-    /// `cargo run --release -p cycle --example transient_histories -- 513,1025,2049,4097
-    /// wdx=5`).
+    /// of the reversal histories of the tests stops a step early with its film 2.6e-4 off (at
+    /// 1e-5, 4.1e-5). Against V(2,1) on the paper's histories at 257, 513 and 1025 nodes, the
+    /// Newton steps per level are the same within 2 % and the cycles within 4 %, and the
+    /// levels cost 7, 11 and 12 % less (instructions executed, callgrind). The watchdog stops
+    /// at its five steps (`watchdog_fast_steps = 0`): from the close start of a level, going
+    /// on while its steps converge fast changes the mean Newton steps per level of the
+    /// paper's histories by 1.6 % at most (513 … 4097 nodes, `cargo run --release -p cycle
+    /// --example transient_histories -- 513,1025,2049,4097 wdx=5`).
     pub fn transient() -> Self {
         Self {
             tolerance: 1e-6,
@@ -394,14 +394,15 @@ pub const COARSEST_SPACING: f64 = 0.5;
 
 /// The merit ratio per step below which the watchdog goes on past its
 /// [`MultigridOptions::watchdog_steps`] (up to [`MultigridOptions::watchdog_fast_steps`]
-/// more). From the full step next to an outlet spike the watchdog's Newton steps first creep
-/// (merit ratios 0.8–0.95 a step), then converge fast. Stopped at its last step while its
-/// merit still falls (ratios 0.3–0.9 in that step on the Moes map), a watchdog is dropped:
-/// the solve goes back to the line search's state, where the next step is cut again and a new
-/// watchdog starts. Over the Moes map (91 cells) at 513, 1025 and 4097 nodes the rule takes
-/// 7 %, 5 % and 4 % fewer Newton steps (the watchdog's counted), and at most 15, 10 and 13 in
-/// a cell instead of 39, 16 and 21 (`cargo run --release -p ehl --example multigrid_map -- 513,1025,4097`, and the same
-/// with `wdx=0`).
+/// more). From the full step next to an outlet spike the watchdog's Newton steps may first
+/// creep, then converge fast. Stopped at its last step while its merit still falls, a
+/// watchdog is dropped: the solve goes back to the line search's state, where the next step
+/// is cut again and a new watchdog starts. Over the Moes map (91 cells) at 513, 1025, 2049 and
+/// 4097 nodes the rule changes the Newton steps (the watchdog's counted) only at 2049 nodes:
+/// 386 in all instead of 390, at most 10 in a cell instead of 14 (`cargo run --release -p ehl
+/// --example multigrid_map -- 513,1025,2049,4097`, and the same with `wdx=0`); on M = 50,
+/// L = 30 at 2049 nodes it takes 9 instead of 14 (the test
+/// `the_watchdog_goes_on_while_it_converges_fast`).
 const WATCHDOG_FAST_REDUCTION: f64 = 0.5;
 
 /// The most nodes of a coarsest grid, solved by dense LU (`O(n³)`).
@@ -1472,8 +1473,7 @@ impl Hierarchy {
         p_save.copy_from_slice(&lv.p);
         let try_node = |lv: &mut Level, i: usize| -> bool {
             let r = lv.residual_at(i, c);
-            let em = lv.face(i, i - 1).0;
-            let ep = lv.face(i, i + 1).0;
+            let (em, ep) = (lv.face_eps[i - 1], lv.face_eps[i]);
             let a = -(em + ep) / dx2;
             if r < 0.0 && a < 0.0 {
                 lv.p[i] = r / a;
@@ -1657,7 +1657,7 @@ mod tests {
     /// [`MultigridOptions::preconditioner_reuse`] and never on the first step of a grid, and
     /// the solve reaches the films of a solve that prepares every step anew (within 1e-5 of
     /// themselves; both stop at a film error of 1e-6 of the minimum film) in at most one more
-    /// Newton step and two more cycles (measured: 4 steps both, 7 cycles against 6).
+    /// Newton step and two more cycles (measured: 3 steps both, 4 cycles against 3).
     #[test]
     fn near_the_solution_a_step_keeps_the_preconditioner() {
         let solve = |reuse: f64| {
@@ -1767,8 +1767,8 @@ mod tests {
     /// In the cam regime on a fine grid (M = 1, L = 15 on 16385 nodes) the full-multigrid start
     /// reaches the finest grid with a residual below the tolerance, and each grid of the pass
     /// from 2049 nodes on starts near it: the forcing term's safeguard keeps their linear
-    /// solves from driving a residual near round-off down to 0.05 of itself (measured: 7
-    /// multigrid cycles on the finest grid with it, 12 without).
+    /// solves from driving a residual near round-off down to 0.05 of itself (measured: 3
+    /// multigrid cycles on the finest grid with it, 4 without).
     #[test]
     fn near_the_tolerance_the_linear_solves_stop_early() {
         let (_, _, _, info) = solve_from_scratch(1.0, 15.0, 16385, &MultigridOptions::default());

@@ -110,8 +110,8 @@ fn settle_run(
     let dx2 = lv.dx * lv.dx;
     for k in 0..m {
         let j = start + k;
-        let e_l = lv.face(j, j - 1).0 / dx2;
-        let e_r = lv.face(j, j + 1).0 / dx2;
+        let e_l = lv.face_eps[j - 1] / dx2;
+        let e_r = lv.face_eps[j] / dx2;
         w.left[k] = e_l;
         w.right[k] = e_r;
         w.b[k] =

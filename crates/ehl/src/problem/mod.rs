@@ -88,6 +88,9 @@ pub(crate) struct Level {
     pub ln_eps_p: Vec<f64>,
     /// `∂ ln ε/∂H` at fixed P (zero where there is no film).
     pub ln_eps_h: Vec<f64>,
+    /// The face coefficients `ε_{i+½}` ([`reynolds::face`]) between nodes `i` and `i + 1`
+    /// (the last entry unused).
+    pub face_eps: Vec<f64>,
     /// Deflection `D = (1/π) K * P`.
     pub d: Vec<f64>,
     /// Right-hand side f of the Reynolds equation.
@@ -137,6 +140,7 @@ impl Level {
             ln_eps: z(),
             ln_eps_p: z(),
             ln_eps_h: z(),
+            face_eps: z(),
             d: z(),
             pa: z(),
             pa_h: z(),
@@ -293,12 +297,10 @@ impl Level {
                 (f64::NEG_INFINITY, 0.0, 0.0)
             };
         }
-    }
-
-    /// The face coefficient between nodes `i` and `j` and its derivatives in ln ε_i, ln ε_j.
-    #[inline]
-    pub fn face(&self, i: usize, j: usize) -> (f64, f64, f64) {
-        reynolds::face(self.eps[i], self.ln_eps[i], self.eps[j], self.ln_eps[j])
+        let face_eps = &mut self.face_eps[..n];
+        for i in 0..n - 1 {
+            face_eps[i] = reynolds::face(eps[i], ln_eps[i], eps[i + 1], ln_eps[i + 1]).0;
+        }
     }
 
     /// The generation of the fields: it changes whenever they are recomputed or the grid
@@ -315,8 +317,7 @@ impl Level {
             &self.p,
             &self.h,
             &self.rho,
-            &self.eps,
-            &self.ln_eps,
+            &self.face_eps,
             self.dx,
             c.u,
             c.squeeze,
@@ -341,8 +342,7 @@ impl Level {
     /// scale of a relative residual.
     #[inline]
     pub fn term_scale(&self, i: usize, c: &Coefficients) -> f64 {
-        let em = self.face(i, i - 1).0;
-        let ep = self.face(i, i + 1).0;
+        let (em, ep) = (self.face_eps[i - 1], self.face_eps[i]);
         let pois = (ep * (self.p[i + 1] - self.p[i]).abs()
             + em * (self.p[i] - self.p[i - 1]).abs())
             / (self.dx * self.dx);

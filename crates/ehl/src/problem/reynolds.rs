@@ -54,7 +54,8 @@ pub(crate) fn face(a: f64, la: f64, b: f64, lb: f64) -> (f64, f64, f64) {
     }
 }
 
-/// `L_i(P)` at an interior node from the film `h`, density `rho` and flow coefficient `eps`.
+/// `L_i(P)` at an interior node from the film `h`, density `rho` and the face coefficients
+/// `face_eps` ([`face`]; entry `i` between nodes `i` and `i + 1`).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn operator_at(
@@ -62,15 +63,13 @@ pub(crate) fn operator_at(
     p: &[f64],
     h: &[f64],
     rho: &[f64],
-    eps: &[f64],
-    ln_eps: &[f64],
+    face_eps: &[f64],
     dx: f64,
     u: f64,
     squeeze: f64,
     wedge: WedgeOrder,
 ) -> f64 {
-    let em = face(eps[i], ln_eps[i], eps[i - 1], ln_eps[i - 1]).0;
-    let ep = face(eps[i], ln_eps[i], eps[i + 1], ln_eps[i + 1]).0;
+    let (em, ep) = (face_eps[i - 1], face_eps[i]);
     let poiseuille = (ep * (p[i + 1] - p[i]) - em * (p[i] - p[i - 1])) / (dx * dx);
     let mut wedge_term = 0.0;
     if u != 0.0 {

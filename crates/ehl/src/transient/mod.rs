@@ -148,7 +148,7 @@ pub fn flooded_domain(
 /// the pressure vanishes (the cavitation condition) the equations do not conserve the mass
 /// there: a fast-growing film depends on how far the lubricant extends downstream as well as
 /// upstream (at the impulsive start of a flat follower's event, the film a step after the
-/// start is 50 % thicker with the domain at the range's ends than with the steady rule's). A
+/// start is 31 % thicker with the domain at the range's ends than with the steady rule's). A
 /// rate in the contact's own time, not a growth per step, so that the domain does not change
 /// when the time step is refined.
 pub const GROWTH_PER_TRANSIT: f64 = 0.02;
@@ -830,9 +830,10 @@ pub const WARM_START_MERIT: f64 = 0.1;
 /// linear cuts off more nodes than the boundary moves (for `P ∝ s²` the zero lands 2.4 times
 /// as far); a projected Newton step removes nodes from a pressurised zone at once but adds
 /// them back one or two a step, so a start whose zone is too wide costs less than one whose
-/// zone is too narrow. On the paper's histories (513 nodes, 0.5°) the floor takes 16 % (flat)
-/// and 8 % (roller) fewer Newton steps and 4–5 % fewer multigrid cycles than the plain
-/// extrapolation (floors of 0.4 … 0.8 are within 2 % of each other in Newton steps).
+/// zone is too narrow. On the paper's histories (513 nodes, 0.5°) the floor takes as many
+/// Newton steps as the plain extrapolation on the flat follower's history (4.03 a level
+/// against 4.01) and 6 % more on the roller's (3.72 against 3.50), with the multigrid cycles
+/// within 1.2 % (floors of 0.4 … 0.8 are within 2 % of each other in Newton steps).
 pub const START_FLOOR: f64 = 0.5;
 
 /// The start of a level from the previous level's pressure `p` (in place) and the one before,
@@ -847,9 +848,9 @@ fn extrapolate_start(p: &mut [f64], older: &[f64], w: f64) {
 /// The largest grid on which [`WARM_START_MERIT`] applies. On finer grids the outlet spike is
 /// sharper and more levels creep on the finest grid alone; there a start is solved on the
 /// finest grid alone only below [`FINE_GRID_WARM_START_MERIT`]. (On the paper's histories at
-/// 2049 nodes the finest grid first from merit 0.1 executes 36 % fewer instructions than a
-/// full-multigrid pass first from 1e-3; at 4097 nodes it takes 1.3–1.7 times the Newton
-/// steps, creeping behind the spike.)
+/// 2049 nodes the finest grid first from merit 0.1 executes 39 % fewer instructions than a
+/// full-multigrid pass first from 1e-3; at 4097 nodes it takes 1.2 times the Newton steps on
+/// the flat history, creeping behind the spike, and 1.0 times on the roller's.)
 pub const WARM_START_MAX_NODES: usize = 2049;
 
 /// The warm-start merit of grids finer than [`WARM_START_MAX_NODES`].
@@ -865,10 +866,10 @@ fn warm_start_merit(nodes: usize) -> f64 {
 }
 
 /// The Newton steps on the finest grid alone after which a warm-started level that has not
-/// converged gets a full-multigrid pass from its start: on the paper's histories a few levels
-/// creep on the finest grid alone (at 1025 nodes, up to 30 and 37 Newton steps on the flat
-/// and roller histories, the line search cutting most of them), where the pass converges in
-/// a few.
+/// converged gets a full-multigrid pass from its start, for a level that creeps on the
+/// finest grid alone, where the pass converges in a few. On the paper's histories no solve
+/// needs it: the finest grid alone converges in at most 8 and 7 Newton steps a solve on the
+/// flat and roller histories at 1025 nodes, and 10 and 9 at 2049 (the same without the pass).
 pub const FINEST_ONLY_STEPS: usize = 10;
 
 /// Dense Newton on `lv` to the multigrid's residual tolerance, reported as a [`SolveInfo`].

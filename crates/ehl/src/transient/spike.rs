@@ -6,8 +6,8 @@
 //! to the next the spike moves by a fraction of the spacing, so on a grid placed without
 //! regard to it the spike changes its discrete shape from level to level: its height jumps by
 //! up to a quarter between neighbouring levels, and a start extrapolated in time at fixed
-//! points puts it on the node it has left (at 1025 nodes on the paper's flat history near
-//! 50° of cam: 4.7 `p_H` at the start on a node where the level's solution holds 1.9 `p_H`).
+//! points puts it on the node it has left (at 1025 nodes on the paper's flat history at 50°
+//! of cam: 1.9 `p_H` at the start on a node where the level's solution holds 0.40 `p_H`).
 //! From such a start the Newton steps creep, each taking a half to three quarters of the
 //! change the node needs.
 //!
@@ -43,7 +43,7 @@ pub const MAX_SPACING: f64 = 0.1;
 /// one is a spike that has changed sides (a reversal of the entrainment, two half-widths or
 /// more) or appeared. Where the half-width changes fast the spike moves several spacings a
 /// step as the contact grows or shrinks (at the end of the paper roller's event on 4097
-/// nodes, 2–3 spacings a sub-step), and there a start that follows it matters most.
+/// nodes, 1.5–3.6 spacings a sub-step), and there a start that follows it matters most.
 pub const MAX_MOVE: f64 = 8.0;
 
 /// The nodes on each side of the predicted spike whose start is the moved previous pressure.
