@@ -23,8 +23,9 @@
 //!
 //! `(ln ε)_P` and `(ln ε)_H` come from the fluid ([`crate::fluid`]) through
 //! [`super::Level::update_fluid`]; they stay finite where ε underflows or the viscosity
-//! overflows. Where there is no film the face is closed and its derivatives are zero. A node held at `P = 0` (cavitated, its equation not asking for
-//! pressure) has the row `δP_i = 0` instead: its coefficients are zero here.
+//! overflows. Where there is no film the face is closed and its derivatives are zero. A node
+//! held at `P = 0` (cavitated, its equation not asking for pressure) has the row `δP_i = 0`
+//! instead: its coefficients are zero here.
 //!
 //! [`Linearisation::apply`] evaluates the product of this Jacobian with a change `(v, w)` of
 //! `(P, H₀)` in O(N log N), the film change `w − (1/π) K * v` by the level's FFT.
